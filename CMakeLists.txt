@@ -1,0 +1,118 @@
+cmake_minimum_required(VERSION 3.16)
+project(Data_dependent_triangulation VERSION 0.1.0 LANGUAGES CXX)
+
+# CGAL code is unusably slow unoptimised, so default to Release (single-config generators only).
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  set_property(CACHE CMAKE_BUILD_TYPE PROPERTY STRINGS Debug Release RelWithDebInfo MinSizeRel)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(DDT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DDT_BUILD_TOOLS "Build the ddt command-line tool" ON)
+option(DDT_BUILD_EXAMPLES "Build the examples" ON)
+option(DDT_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  set(_ddt_have_benchmark ON)
+else()
+  set(_ddt_have_benchmark OFF)
+endif()
+option(DDT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${_ddt_have_benchmark})
+if(DDT_BUILD_BENCHMARKS AND NOT benchmark_FOUND)
+  message(FATAL_ERROR "DDT_BUILD_BENCHMARKS=ON but Google Benchmark was not found (libbenchmark-dev)")
+endif()
+
+# ccache speeds up rebuilds; the sloppiness settings let it cache translation units that use
+# CMake's precompiled headers (otherwise it silently falls back to uncached compiles).
+find_program(DDT_CCACHE ccache)
+if(DDT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      ${CMAKE_COMMAND} -E env
+      "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime"
+      ${DDT_CCACHE})
+endif()
+
+# Global on purpose: sanitizers must be applied to every object and link in the build.
+if(DDT_SANITIZE)
+  set(_ddt_san -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${_ddt_san})
+  add_link_options(${_ddt_san})
+endif()
+
+find_package(CGAL REQUIRED)
+# CGAL_Eigen3_support only defines its target when Eigen3 has already been found.
+find_package(Eigen3 3.1.0 QUIET)
+include(CGAL_Eigen3_support)
+if(NOT TARGET CGAL::Eigen3_support)
+  message(FATAL_ERROR "Eigen3 >= 3.1 is required but was not found (install libeigen3-dev)")
+endif()
+
+# The header-only package itself.
+add_library(Data_dependent_triangulation INTERFACE)
+add_library(CGAL::Data_dependent_triangulation ALIAS Data_dependent_triangulation)
+include(GNUInstallDirs)
+target_include_directories(Data_dependent_triangulation INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(Data_dependent_triangulation INTERFACE cxx_std_17)
+target_link_libraries(Data_dependent_triangulation INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+
+# Warnings for our own targets only; deliberately not part of the exported interface.
+function(ddt_setup_target target)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra)
+  endif()
+endfunction()
+
+# Installation + relocatable package config for find_package(Data_dependent_triangulation).
+include(CMakePackageConfigHelpers)
+set(DDT_CONFIG_DIR lib/cmake/Data_dependent_triangulation)
+install(TARGETS Data_dependent_triangulation EXPORT Data_dependent_triangulationTargets)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/include/CGAL)
+  install(DIRECTORY include/CGAL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endif()
+install(EXPORT Data_dependent_triangulationTargets
+  NAMESPACE CGAL::
+  DESTINATION ${DDT_CONFIG_DIR})
+configure_package_config_file(cmake/Data_dependent_triangulationConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/Data_dependent_triangulationConfig.cmake
+  INSTALL_DESTINATION ${DDT_CONFIG_DIR})
+# Header-only: the installed package is usable regardless of the consumer's architecture.
+write_basic_package_version_file(
+  ${CMAKE_CURRENT_BINARY_DIR}/Data_dependent_triangulationConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/Data_dependent_triangulationConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/Data_dependent_triangulationConfigVersion.cmake
+  DESTINATION ${DDT_CONFIG_DIR})
+
+if(DDT_BUILD_TESTS)
+  enable_testing()
+endif()
+
+# Optional parts; each may not have been written yet. tools/ddt comes first so that the test
+# directory can see the `ddt` target.
+function(ddt_add_optional_subdirectory enabled dir)
+  if(${enabled} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endfunction()
+ddt_add_optional_subdirectory(DDT_BUILD_TOOLS tools/ddt)
+ddt_add_optional_subdirectory(DDT_BUILD_TESTS test)
+ddt_add_optional_subdirectory(DDT_BUILD_EXAMPLES examples)
+ddt_add_optional_subdirectory(DDT_BUILD_BENCHMARKS benchmark)
+
+# API documentation (`cmake --build build --target doc`).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/doc/Doxyfile.in)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/doc/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(doc
+    COMMAND Doxygen::doxygen ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    COMMENT "Generating API documentation with Doxygen"
+    VERBATIM)
+endif()

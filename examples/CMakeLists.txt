@@ -1,0 +1,16 @@
+# One executable per examples/*.cpp. Targets get an `example_` prefix so they cannot clash
+# with benchmark or tool targets; the binaries keep the plain file name.
+file(GLOB DDT_EXAMPLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source IN LISTS DDT_EXAMPLE_SOURCES)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(example_${name} ${source})
+  set_target_properties(example_${name} PROPERTIES OUTPUT_NAME ${name})
+  target_link_libraries(example_${name} PRIVATE CGAL::Data_dependent_triangulation)
+  ddt_setup_target(example_${name})
+  # Examples run on their bundled default input, so ctest keeps them working.
+  if(DDT_BUILD_TESTS)
+    add_test(NAME example_${name} COMMAND example_${name}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(example_${name} PROPERTIES LABELS example)
+  endif()
+endforeach()

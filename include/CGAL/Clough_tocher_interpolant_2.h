@@ -1,0 +1,285 @@
+// Copyright (c) 2026 The Data_dependent_triangulation authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_CLOUGH_TOCHER_INTERPOLANT_2_H
+#define CGAL_CLOUGH_TOCHER_INTERPOLANT_2_H
+
+#include <CGAL/Clough_tocher_spline_traits_2.h>
+#include <CGAL/Data_dependent_triangulation/internal/Sample_triangles.h>
+#include <CGAL/Data_dependent_triangulation/parameters.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_2.h>
+#include <CGAL/property_map.h>
+
+#include <array>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <vector>
+
+namespace CGAL {
+namespace Data_dependent_triangulation {
+
+/*!
+\ingroup PkgDataDependentTriangulationRef
+
+The C1 Clough-Tocher spline over a whole planar triangulation, from per-vertex values and
+gradients: the macro-element of `Clough_tocher_spline_traits_2` on every finite face. Since
+neighbouring elements share vertex data and their cross-boundary derivatives are linear, the
+surface is C1 on the convex hull.
+
+Queries are located with the triangulation's own (exact) point location; passing the face of the
+previous query as a hint makes spatially coherent queries walk only a few faces. Nothing is cached:
+the interpolant reads the triangulation and the property maps at each query, so it stays valid
+after the values, gradients or the triangulation change (but not while they change).
+
+Outside the convex hull, the rule is the `Extrapolation` given at construction: by default no
+value (`std::nullopt`); with `Extrapolation::linear_from_nearest_boundary_point`, the linear Taylor
+polynomial of the spline at the nearest point of the hull boundary. A triangulation of dimension
+below 2 (fewer than three points, or all points collinear) has no face: every query is outside and
+gets no value, whatever the rule.
+
+\tparam Triangulation a `CGAL::Triangulation_2` (e.g. `CGAL::Delaunay_triangulation_2`) whose
+        points are `K::Point_2`, or `K::Point_3` with a projection traits class (`x, y` are used).
+\tparam ValueMap a `ReadablePropertyMap` from `Triangulation::Vertex_handle` to `Traits::FT`.
+\tparam GradientMap a `ReadablePropertyMap` from `Triangulation::Vertex_handle` to
+        `Traits::Vector`.
+\tparam Traits a model of `CloughTocherSplineTraits` in 2D; defaults to
+        `Clough_tocher_spline_traits_2<K>`.
+*/
+template <class Triangulation, class ValueMap, class GradientMap,
+          class Traits = Clough_tocher_spline_traits_2<
+              typename Kernel_traits<typename Triangulation::Point>::Kernel>>
+class Clough_tocher_interpolant_2 {
+public:
+  /// \name Types
+  /// @{
+  typedef typename Traits::Kernel Kernel;            ///< the kernel of `Traits`
+  typedef typename Traits::FT FT;                    ///< the number type
+  typedef typename Traits::Point Point_2;            ///< the traits' point type
+  typedef typename Traits::Vector Vector_2;          ///< the gradient type
+  typedef typename Traits::Coefficients Coefficients; ///< the 19 coefficients of one face
+  typedef typename Traits::Jet Jet;                  ///< value, gradient and Hessian
+  /// the triangulation's point type (`Point_2`, or `Point_3` with projection traits)
+  typedef typename Triangulation::Point Point;
+  typedef typename Triangulation::Face_handle Face_handle;     ///< of `Triangulation`
+  typedef typename Triangulation::Vertex_handle Vertex_handle; ///< of `Triangulation`
+  /// @}
+
+  /// \param triangulation the triangulation; it must outlive the interpolant
+  /// \param values, gradients the per-vertex data
+  /// \param np optional named parameters among the ones listed below
+  /// \param traits the spline traits
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{extrapolation}
+  ///     \cgalParamDescription{the rule for queries outside the convex hull}
+  ///     \cgalParamType{`Extrapolation`, set by `Data_dependent_triangulation::parameters::extrapolation()`}
+  ///     \cgalParamDefault{`Extrapolation::none`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Clough_tocher_interpolant_2(const Triangulation& triangulation, ValueMap values,
+                              GradientMap gradients,
+                              const NamedParameters& np = CGAL::parameters::default_values(),
+                              const Traits& traits = Traits())
+      : tr_(triangulation), values_(values), gradients_(gradients), traits_(traits),
+        extrapolation_(CGAL::parameters::choose_parameter(
+            CGAL::parameters::get_parameter(np, internal_np::extrapolation_t()),
+            Extrapolation::none)) {}
+
+  /// The triangulation.
+  const Triangulation& triangulation() const { return tr_; }
+  /// The extrapolation rule.
+  Extrapolation extrapolation() const { return extrapolation_; }
+
+  /// The Bezier coefficients of the element on the finite face `f`.
+  /// \pre `f` is a finite face.
+  Coefficients coefficients(Face_handle f) const {
+    CGAL_precondition(!tr_.is_infinite(f));
+    return traits_.construct_bezier_coefficients_object()(
+        point(f, 0), point(f, 1), point(f, 2), get(values_, f->vertex(0)),
+        get(values_, f->vertex(1)), get(values_, f->vertex(2)), get(gradients_, f->vertex(0)),
+        get(gradients_, f->vertex(1)), get(gradients_, f->vertex(2)));
+  }
+
+  /// Value, gradient and Hessian at `q`.
+  /// \param q the query point
+  /// \param hint the start of the point location; receives the finite face used (for the next,
+  ///        nearby query)
+  /// \return `std::nullopt` outside the convex hull under `Extrapolation::none`, or when the
+  ///         triangulation's dimension is below 2; with linear extrapolation the Hessian is zero.
+  std::optional<Jet> jet(const Point& q, Face_handle& hint) const {
+    if (tr_.dimension() < 2) return std::nullopt;
+    typename Triangulation::Locate_type lt;
+    int li;
+    Face_handle f = tr_.locate(q, lt, li, hint);
+    if (lt == Triangulation::OUTSIDE_CONVEX_HULL) {
+      if (extrapolation_ == Extrapolation::none) return std::nullopt;
+      return extrapolate(q, f, hint);
+    }
+    f = finite_face_at(f, lt, li);
+    hint = f;
+    return traits_.compute_jet_object()(point(f, 0), point(f, 1), point(f, 2), coefficients(f),
+                                        to_point_2(q));
+  }
+
+  /// Same as `jet(q, hint)`, the walk starting anywhere.
+  std::optional<Jet> jet(const Point& q) const {
+    Face_handle hint;
+    return jet(q, hint);
+  }
+
+  /// The value at `q`, see `jet(q, hint)`.
+  std::optional<FT> value(const Point& q, Face_handle& hint) const {
+    std::optional<Jet> j = jet(q, hint);
+    if (!j) return std::nullopt;
+    return j->value;
+  }
+  /// Same as `value(q, hint)`, the walk starting anywhere.
+  std::optional<FT> value(const Point& q) const {
+    Face_handle hint;
+    return value(q, hint);
+  }
+
+  /// Total thin-plate energy: the sum over finite faces (exact with an exact kernel); linear in
+  /// their number.
+  FT thin_plate_energy() const {
+    FT total(0);
+    for (Face_handle f : tr_.finite_face_handles())
+      total += traits_.compute_thin_plate_energy_object()(point(f, 0), point(f, 1), point(f, 2),
+                                                          coefficients(f));
+    return total;
+  }
+
+  /// Samples the spline into `mesh` as the height field (x, y, s(x, y)): every finite face is
+  /// refined into `subdivisions`^2 triangles on its barycentric lattice; lattice points on shared
+  /// vertices and edges are shared, so the result is connected. Faces come in the order of
+  /// `finite_face_handles()`, so the output is deterministic. Writes nothing when the
+  /// triangulation's dimension is below 2.
+  /// \tparam Point_3 the output point type
+  /// \param mesh output; vertices and faces are appended
+  /// \param subdivisions n, giving n^2 triangles per face
+  /// \pre `subdivisions >= 1`
+  template <class Point_3>
+  void sample(Surface_mesh<Point_3>& mesh, std::size_t subdivisions) const {
+    CGAL_precondition(subdivisions >= 1);
+    if (tr_.dimension() < 2) return;
+    std::map<Vertex_handle, std::size_t> index;
+    for (Vertex_handle v : tr_.finite_vertex_handles()) index.emplace(v, index.size());
+    std::vector<Face_handle> faces(tr_.finite_face_handles().begin(),
+                                   tr_.finite_face_handles().end());
+    internal::sample_triangles(
+        faces,
+        [&](Face_handle f) {
+          return std::array<std::size_t, 3>{
+              {index[f->vertex(0)], index[f->vertex(1)], index[f->vertex(2)]}};
+        },
+        [&](Face_handle f, const std::array<std::size_t, 3>& lattice) {
+          const FT n = FT(static_cast<double>(subdivisions));
+          const Point_2 p0 = point(f, 0), p1 = point(f, 1), p2 = point(f, 2);
+          const Point_2 q = p0 + ((p1 - p0) * FT(double(lattice[1])) +
+                                  (p2 - p0) * FT(double(lattice[2]))) / n;
+          const FT s = traits_.compute_value_object()(p0, p1, p2, coefficients(f), q);
+          return Point_3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(s));
+        },
+        subdivisions, mesh);
+  }
+
+private:
+  static Point_2 to_point_2(const typename Kernel::Point_2& p) { return p; }
+  static Point_2 to_point_2(const typename Kernel::Point_3& p) { return Point_2(p.x(), p.y()); }
+  Point_2 point(Face_handle f, int i) const { return to_point_2(f->vertex(i)->point()); }
+
+  // A query on a hull edge or vertex may be located in an infinite face: take a finite one.
+  Face_handle finite_face_at(Face_handle f, typename Triangulation::Locate_type lt, int li) const {
+    if (!tr_.is_infinite(f)) return f;
+    if (lt == Triangulation::EDGE) return f->neighbor(li);
+    typename Triangulation::Face_circulator fc = tr_.incident_faces(f->vertex(li)), done = fc;
+    do {
+      if (!tr_.is_infinite(fc)) return fc;
+    } while (++fc != done);
+    CGAL_assertion(false);
+    return f;
+  }
+
+  // The nearest boundary point lies on a hull edge visible from q; the visible edges form one
+  // chain around the infinite vertex that contains the edge of the located infinite face.
+  std::optional<Jet> extrapolate(const Point& q, Face_handle located, Face_handle& hint) const {
+    const Point_2 q2 = to_point_2(q);
+    typename Kernel::Orientation_2 orientation;
+    Face_handle best_face;
+    Vertex_handle best_vertex; // set when the nearest boundary point is a hull vertex
+    Point_2 best_point;
+    FT best_distance(0);
+    auto visit = [&](Face_handle infinite_face) {
+      const int i = infinite_face->index(tr_.infinite_vertex());
+      Face_handle f = infinite_face->neighbor(i);
+      const int j = f->index(infinite_face);
+      const Point_2 a = point(f, tr_.ccw(j)), b = point(f, tr_.cw(j));
+      // weakly visible: q may lie on the line of a hull edge
+      if (orientation(a, b, q2) == LEFT_TURN) return false;
+      const typename Kernel::Segment_2 edge(a, b);
+      const FT d = typename Kernel::Compute_squared_distance_2()(q2, edge);
+      if (best_face == Face_handle() || d < best_distance) {
+        best_face = f;
+        best_distance = d;
+        best_vertex = Vertex_handle();
+        // closest point of the segment: clamp the projection parameter
+        const Vector_2 ab = b - a;
+        const FT t = ((q2 - a) * ab) / (ab * ab);
+        if (t <= FT(0)) {
+          best_vertex = f->vertex(tr_.ccw(j));
+          best_point = a;
+        } else if (t >= FT(1)) {
+          best_vertex = f->vertex(tr_.cw(j));
+          best_point = b;
+        } else {
+          best_point = a + ab * t;
+        }
+      }
+      return true;
+    };
+    typename Triangulation::Face_circulator start = tr_.incident_faces(tr_.infinite_vertex(),
+                                                                      located);
+    visit(start);
+    typename Triangulation::Face_circulator fc = start;
+    while (++fc != start && visit(fc)) {
+    }
+    if (fc != start) { // the chain did not cover the whole hull: walk the other way too
+      fc = start;
+      while (--fc != start && visit(fc)) {
+      }
+    }
+    CGAL_assertion(best_face != Face_handle());
+    hint = best_face;
+    Jet result;
+    if (best_vertex != Vertex_handle()) {
+      // At a hull vertex the spline interpolates the data: use it directly, so that the result
+      // does not depend on which of the two equidistant edges the walk met first.
+      result.value = get(values_, best_vertex);
+      result.gradient = get(gradients_, best_vertex);
+    } else {
+      const Jet at_boundary = traits_.compute_jet_object()(
+          point(best_face, 0), point(best_face, 1), point(best_face, 2), coefficients(best_face),
+          best_point);
+      result.value = at_boundary.value;
+      result.gradient = at_boundary.gradient;
+    }
+    result.value = result.value + result.gradient * (q2 - best_point);
+    for (auto& row : result.hessian)
+      for (FT& h : row) h = FT(0);
+    return result;
+  }
+
+  const Triangulation& tr_;
+  ValueMap values_;
+  GradientMap gradients_;
+  Traits traits_;
+  Extrapolation extrapolation_;
+};
+
+} // namespace Data_dependent_triangulation
+} // namespace CGAL
+
+#endif

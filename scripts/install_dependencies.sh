@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs the Debian packages needed to build, test and benchmark the package.
+# Idempotent: if everything is already installed it returns immediately without touching apt.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ccache
+  libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
+  libgtest-dev libbenchmark-dev
+  python3-matplotlib python3-scipy python3-numpy
+)
+
+missing=()
+for pkg in "${packages[@]}"; do
+  if [[ "$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)" != "install ok installed" ]]; then
+    missing+=("$pkg")
+  fi
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "install_dependencies: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+if ((EUID != 0)); then
+  echo "install_dependencies: missing packages: ${missing[*]}" >&2
+  echo "install_dependencies: must run as root to install them (e.g. sudo $0)" >&2
+  exit 1
+fi
+
+echo "install_dependencies: installing missing packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update
+apt-get install -y --no-install-recommends "${packages[@]}"

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The project's test command (see README):
+#   scripts/run_tests.sh             Release build in build/, everything built, ctest run
+#   scripts/run_tests.sh --sanitize  ASan+UBSan build in build-asan/, tests and ddt; set
+#                                    DDT_SANITIZE_TEST_REGEX to restrict ctest (-R)
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+sanitize=0
+case "${1:-}" in
+  "") ;;
+  --sanitize) sanitize=1 ;;
+  *) echo "usage: $0 [--sanitize]" >&2; exit 2 ;;
+esac
+
+bash scripts/install_dependencies.sh
+
+ctest_args=(--output-on-failure -j2)
+if ((sanitize)); then
+  build=build-asan
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDDT_SANITIZE=ON \
+    -DDDT_BUILD_TESTS=ON -DDDT_BUILD_TOOLS=ON -DDDT_BUILD_EXAMPLES=OFF -DDDT_BUILD_BENCHMARKS=OFF
+  export ASAN_OPTIONS=detect_leaks=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  if [[ -n "${DDT_SANITIZE_TEST_REGEX:-}" ]]; then
+    ctest_args+=(-R "$DDT_SANITIZE_TEST_REGEX")
+  fi
+else
+  build=build
+  # Benchmarks are only compiled (to keep them from rotting); ctest never runs them.
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release \
+    -DDDT_BUILD_TESTS=ON -DDDT_BUILD_TOOLS=ON -DDDT_BUILD_EXAMPLES=ON -DDDT_BUILD_BENCHMARKS=ON
+fi
+
+cmake --build "$build" -j2
+ctest --test-dir "$build" "${ctest_args[@]}"

@@ -1,0 +1,58 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# All test sources go into one executable: CGAL headers are expensive, so compile them once (PCH).
+file(GLOB DDT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(DDT_TEST_SOURCES)
+  add_executable(ddt_tests ${DDT_TEST_SOURCES})
+  target_link_libraries(ddt_tests PRIVATE CGAL::Data_dependent_triangulation GTest::gtest_main)
+  target_precompile_headers(ddt_tests PRIVATE test_pch.h)
+  target_compile_definitions(ddt_tests PRIVATE DDT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  ddt_setup_target(ddt_tests)
+
+  # Tests that drive the CLI find it through DDT_EXE (absent when tools are not built).
+  set(_ddt_test_env "DDT_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data")
+  if(TARGET ddt)
+    list(APPEND _ddt_test_env "DDT_EXE=$<TARGET_FILE:ddt>")
+  endif()
+  gtest_discover_tests(ddt_tests DISCOVERY_TIMEOUT 60)
+  # Not via gtest_discover_tests(PROPERTIES ENVIRONMENT ...): CMake 3.25 splits that list, turning
+  # the second variable into a bogus property. Instead set it on the discovered tests (listed in
+  # ddt_tests_TESTS) from a ctest include file that runs after gtest's own.
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/ddt_tests_environment.cmake CONTENT
+    "foreach(test IN LISTS ddt_tests_TESTS)
+  set_tests_properties(\"\${test}\" PROPERTIES ENVIRONMENT [==[${_ddt_test_env}]==])
+endforeach()
+")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+    ${CMAKE_CURRENT_BINARY_DIR}/ddt_tests_environment.cmake)
+else()
+  message(STATUS "test/: no *.cpp files yet, ddt_tests not built")
+endif()
+
+# Checks that the *installed* package works for a consumer using find_package().
+add_test(NAME downstream_find_package
+  COMMAND ${CMAKE_COMMAND}
+    -DDDT_BUILD_DIR=${PROJECT_BINARY_DIR}
+    -DDDT_DOWNSTREAM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
+    -DDDT_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
+    -DDDT_GENERATOR=${CMAKE_GENERATOR}
+    -DDDT_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DDDT_CCACHE=${DDT_CCACHE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_downstream.cmake)
+set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 900 LABELS downstream)
+
+# Independent implementation of the same element (matplotlib's reduced HCT), same data and
+# triangulation: agreement to round-off. Exit 77 = matplotlib absent (reported as skipped).
+# Debian's python3 is the one with python3-matplotlib (a pyenv python may come first on PATH).
+find_program(DDT_PEER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT DDT_PEER_PYTHON)
+  find_program(DDT_PEER_PYTHON python3)
+endif()
+if(TARGET ddt AND DDT_PEER_PYTHON)
+  add_test(NAME cross_check_matplotlib
+    COMMAND ${DDT_PEER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/peers/cross_check_matplotlib.py
+      $<TARGET_FILE:ddt> ${PROJECT_SOURCE_DIR}/data/franke_100.csv
+      ${CMAKE_CURRENT_BINARY_DIR}/cross_check_matplotlib)
+  set_tests_properties(cross_check_matplotlib PROPERTIES SKIP_RETURN_CODE 77 LABELS peers)
+endif()

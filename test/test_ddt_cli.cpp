@@ -1,0 +1,536 @@
+// End-to-end tests of the `ddt` program: runs the built executable (env DDT_EXE) on the bundled
+// data and on malformed files, and checks its reports and outputs against the library used
+// directly.
+#include <gtest/gtest.h>
+
+#include <CGAL/Clough_tocher_interpolant_2.h>
+#include <CGAL/Clough_tocher_interpolant_3.h>
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace DDT = CGAL::Data_dependent_triangulation;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+
+std::string data_dir() {
+  if (const char* dir = std::getenv("DDT_TEST_DATA"))
+    return dir;
+#ifdef DDT_TEST_DATA_DIR
+  return DDT_TEST_DATA_DIR;
+#else
+  return "test/data";
+#endif
+}
+std::string data(const std::string& name) { return data_dir() + "/" + name; }
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+}
+
+struct Ddt_result {
+  int status = -1;
+  std::string out, err;
+};
+
+class DdtCli : public ::testing::Test {
+protected:
+  void SetUp() override {
+    const char* exe = std::getenv("DDT_EXE");
+    if (!exe || !*exe)
+      GTEST_SKIP() << "DDT_EXE is not set (the ddt tool is not built)";
+    exe_ = exe;
+    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("ddt_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!dir_.empty() && !HasFailure())
+      fs::remove_all(dir_);
+  }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  /// Runs `ddt args...`; every argument is quoted for the shell.
+  Ddt_result ddt(const std::vector<std::string>& args) const {
+    auto quote = [](const std::string& s) {
+      std::string q = "'";
+      for (char c : s)
+        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      return q + "'";
+    };
+    std::string command = quote(exe_);
+    for (const std::string& a : args)
+      command += " " + quote(a);
+    const std::string out = path("stdout.txt"), err = path("stderr.txt");
+    command += " > " + quote(out) + " 2> " + quote(err);
+    const int raw = std::system(command.c_str());
+    Ddt_result run;
+    // a crash (signal) leaves WIFEXITED false and the status at -1, which no test expects
+    if (raw != -1 && WIFEXITED(raw))
+      run.status = WEXITSTATUS(raw);
+    run.out = read_text(out);
+    run.err = read_text(err);
+    return run;
+  }
+
+  boost::property_tree::ptree report(const std::string& file) const {
+    boost::property_tree::ptree tree;
+    boost::property_tree::read_json(file, tree);
+    return tree;
+  }
+
+  std::string exe_;
+  fs::path dir_;
+};
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::size_t column(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name)
+        return i;
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+};
+
+Csv read_csv(const std::string& file) {
+  Csv csv;
+  std::ifstream in(file);
+  std::string line;
+  bool first = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#')
+      continue;
+    std::vector<std::string> fields;
+    std::stringstream s(line);
+    std::string field;
+    while (std::getline(s, field, ','))
+      fields.push_back(field);
+    if (first) {
+      csv.header = fields;
+      first = false;
+      continue;
+    }
+    std::vector<double> row;
+    for (const std::string& f : fields)
+      row.push_back(std::stod(f)); // stod reads "nan"
+    csv.rows.push_back(row);
+  }
+  return csv;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The library used directly, as the independent reference for the reports.
+
+typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K> Vb;
+typedef CGAL::Delaunay_triangulation_2<
+    K, CGAL::Triangulation_data_structure_2<Vb, CGAL::Triangulation_face_base_2<K>>>
+    Delaunay;
+
+template <class T> struct Info_map {
+  typedef Delaunay::Vertex_handle key_type;
+  typedef T value_type;
+  typedef const T& reference;
+  typedef boost::readable_property_map_tag category;
+  const std::vector<T>* data;
+  friend reference get(const Info_map& m, key_type v) { return (*m.data)[v->info()]; }
+};
+
+double library_energy_planar_delaunay(const std::string& file) {
+  const Csv csv = read_csv(file);
+  std::vector<std::pair<K::Point_2, std::size_t>> points;
+  std::vector<double> values;
+  std::vector<K::Vector_2> gradients;
+  for (const auto& r : csv.rows) {
+    points.emplace_back(K::Point_2(r[csv.column("x")], r[csv.column("y")]), points.size());
+    values.push_back(r[csv.column("f")]);
+    gradients.emplace_back(r[csv.column("fx")], r[csv.column("fy")]);
+  }
+  Delaunay dt(points.begin(), points.end());
+  DDT::Clough_tocher_interpolant_2<Delaunay, Info_map<double>, Info_map<K::Vector_2>> spline(
+      dt, Info_map<double>{&values}, Info_map<K::Vector_2>{&gradients});
+  return spline.thin_plate_energy();
+}
+
+double library_energy_parametric(const std::string& file, const std::string& triangles) {
+  typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+  const Csv csv = read_csv(file);
+  Mesh mesh;
+  for (const auto& r : csv.rows)
+    mesh.add_vertex(K::Point_3(r[0], r[1], r[2]));
+  std::ifstream in(triangles);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#')
+      continue;
+    std::stringstream s(line);
+    unsigned a, b, c;
+    s >> a >> b >> c;
+    EXPECT_NE(mesh.add_face(Mesh::Vertex_index(a), Mesh::Vertex_index(b), Mesh::Vertex_index(c)),
+              Mesh::null_face());
+  }
+  auto normals = mesh.add_property_map<Mesh::Vertex_index, K::Vector_3>("v:n").first;
+  CGAL::Polygon_mesh_processing::compute_vertex_normals(mesh, normals);
+  auto values = mesh.add_property_map<Mesh::Vertex_index, std::array<double, 3>>("v:f").first;
+  auto gradients =
+      mesh.add_property_map<Mesh::Vertex_index, std::array<K::Vector_3, 3>>("v:g").first;
+  for (Mesh::Vertex_index v : mesh.vertices()) {
+    const K::Point_3 p = mesh.point(v);
+    const K::Vector_3 n = normals[v];
+    values[v] = {{p.x(), p.y(), p.z()}};
+    const double nc[3] = {n.x(), n.y(), n.z()};
+    for (int c = 0; c < 3; ++c)
+      gradients[v][c] = K::Vector_3(c == 0, c == 1, c == 2) - nc[c] * n;
+  }
+  DDT::Clough_tocher_interpolant_3<Mesh, decltype(values), decltype(gradients)> spline(mesh, values,
+                                                                                       gradients);
+  return spline.thin_plate_energy();
+}
+
+void expect_relative(double actual, double expected, double tolerance) {
+  EXPECT_LE(std::abs(actual - expected), tolerance * std::abs(expected))
+      << "actual " << actual << " expected " << expected;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+TEST_F(DdtCli, HelpAndUsage) {
+  Ddt_result run = ddt({"--help"});
+  EXPECT_EQ(run.status, 0);
+  EXPECT_NE(run.out.find("fit"), std::string::npos);
+  run = ddt({"fit", "--help"});
+  EXPECT_EQ(run.status, 0);
+  EXPECT_NE(run.out.find("--triangles"), std::string::npos);
+  EXPECT_NE(run.out.find("I - n n^T"), std::string::npos); // the parametric mode is documented
+  EXPECT_EQ(ddt({}).status, 2);
+  run = ddt({"frobnicate"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("frobnicate"), std::string::npos);
+}
+
+TEST_F(DdtCli, FrankeDelaunayReportMatchesLibrary) {
+  const std::string input = data("franke_100.csv");
+  const Ddt_result run =
+      ddt({"fit", "--input", input, "--grid", "21", "--grid-out", path("grid.csv"), "--mesh-out",
+           path("franke.off"), "--report", path("report.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = report(path("report.json"));
+  EXPECT_EQ(r.get<std::string>("mode"), "planar");
+  EXPECT_EQ(r.get<std::string>("triangulation"), "delaunay");
+  EXPECT_EQ(r.get<std::string>("gradients"), "given");
+  EXPECT_EQ(r.get<std::string>("extrapolation"), "none");
+  EXPECT_EQ(r.get<std::string>("input"), input);
+  EXPECT_EQ(r.get<int>("vertices"), 100);
+  // Euler: a planar triangulation of n points with h on the hull has 2n - 2 - h triangles
+  EXPECT_GT(r.get<int>("triangles"), 100);
+  EXPECT_LT(r.get<int>("triangles"), 198);
+  const double energy = r.get<double>("energy");
+  EXPECT_GT(energy, 0);
+  expect_relative(energy, library_energy_planar_delaunay(input), 1e-9);
+  EXPECT_GT(r.get<double>("min_angle_deg"), 0);
+  EXPECT_LT(r.get<double>("min_angle_deg"), 60);
+  for (const char* stage : {"triangulation", "gradients", "evaluation"})
+    EXPECT_GE(r.get<double>(std::string("seconds.") + stage), 0) << stage;
+  const Csv grid = read_csv(path("grid.csv"));
+  ASSERT_EQ(grid.header, (std::vector<std::string>{"x", "y", "s"}));
+  ASSERT_EQ(grid.rows.size(), 21u * 21u);
+  std::size_t nan = 0;
+  for (const auto& row : grid.rows)
+    nan += std::isnan(row[2]);
+  EXPECT_EQ(r.get<std::size_t>("outside_queries"), nan);
+  EXPECT_GT(nan, 0u); // the corners of the bounding box are outside the hull of these nodes
+  EXPECT_EQ(read_text(path("franke.off")).compare(0, 3, "OFF"), 0);
+}
+
+TEST_F(DdtCli, PlateDelaunayHasTheEnergyOfTheBilinearSaddle) {
+  // f = 1 - x - y + 2xy is quadratic: the spline reproduces it, E = 2 * (f_xy)^2 * area = 8.
+  const std::string input = data("sharma_sha_plate.csv");
+  const Ddt_result run = ddt({"fit", "--input", input, "--report", path("plate.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = report(path("plate.json"));
+  EXPECT_EQ(r.get<int>("vertices"), 4);
+  EXPECT_EQ(r.get<int>("triangles"), 2);
+  expect_relative(r.get<double>("energy"), 8.0, 1e-12);
+  expect_relative(r.get<double>("energy"), library_energy_planar_delaunay(input), 1e-9);
+  EXPECT_NEAR(r.get<double>("min_angle_deg"), 45.0, 1e-9);
+}
+
+TEST_F(DdtCli, PlateSeedTriangulationFoldsInThePlaneButIsASurfaceInSpace) {
+  const std::string triangles = data("sharma_sha_plate_triangles.txt");
+  Ddt_result run = ddt({"fit", "--input", data("sharma_sha_plate.csv"), "--triangles", triangles});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("sharma_sha_plate_triangles.txt:5"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("fold"), std::string::npos) << run.err;
+
+  run = ddt({"fit", "--input", data("sharma_sha_plate_xyz.csv"), "--triangles", triangles,
+             "--report", path("plate3.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = report(path("plate3.json"));
+  EXPECT_EQ(r.get<std::string>("mode"), "parametric");
+  expect_relative(r.get<double>("energy"),
+                  library_energy_parametric(data("sharma_sha_plate_xyz.csv"), triangles), 1e-9);
+}
+
+TEST_F(DdtCli, ShipParametricInterpolatesItsPoints) {
+  const std::string input = data("sharma_sha_ship.csv");
+  const std::string triangles = data("sharma_sha_ship_triangles.txt");
+  const Ddt_result run = ddt({"fit", "--input", input, "--triangles", triangles, "--query", input,
+                              "--query-out", path("q.csv"), "--mesh-out", path("ship.off"),
+                              "--subdivisions", "4", "--report", path("ship.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = report(path("ship.json"));
+  EXPECT_EQ(r.get<std::string>("mode"), "parametric");
+  EXPECT_EQ(r.get<std::string>("triangulation"), "given");
+  EXPECT_EQ(r.get<std::string>("gradients"), "vertex-normal projectors");
+  EXPECT_EQ(r.get<int>("vertices"), 9);
+  EXPECT_EQ(r.get<int>("triangles"), 7);
+  EXPECT_GT(r.get<double>("energy"), 0);
+  expect_relative(r.get<double>("energy"), library_energy_parametric(input, triangles), 1e-9);
+  EXPECT_EQ(r.get<int>("mesh_out.triangles"), 7 * 16);
+  // queried at its own sites, the spline surface returns them
+  const Csv q = read_csv(path("q.csv"));
+  ASSERT_EQ(q.header, (std::vector<std::string>{"x", "y", "z", "sx", "sy", "sz"}));
+  ASSERT_EQ(q.rows.size(), 9u);
+  for (const auto& row : q.rows)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(row[3 + c], row[c], 1e-12);
+}
+
+bool inside_diamond(double x, double y, double margin) {
+  return std::abs(x - 0.5) + std::abs(y - 0.5) < 0.5 - margin;
+}
+double quadratic(double x, double y) {
+  return 0.3 + 1.1 * x - 0.7 * y + 0.9 * x * x - 1.3 * x * y + 0.6 * y * y;
+}
+
+void expect_quadratic_on_grid(const Csv& grid, bool nan_outside) {
+  std::size_t inside = 0, outside = 0;
+  for (const auto& row : grid.rows) {
+    const double x = row[0], y = row[1], s = row[2];
+    if (inside_diamond(x, y, 1e-9)) {
+      ++inside;
+      EXPECT_NEAR(s, quadratic(x, y), 1e-10) << "at " << x << ", " << y;
+    } else if (!inside_diamond(x, y, -1e-9)) {
+      ++outside;
+      if (nan_outside)
+        EXPECT_TRUE(std::isnan(s)) << "at " << x << ", " << y;
+      else
+        EXPECT_TRUE(std::isfinite(s)) << "at " << x << ", " << y;
+    }
+  }
+  EXPECT_GT(inside, 100u);
+  EXPECT_GT(outside, 100u);
+}
+
+TEST_F(DdtCli, QuadraticIsReproducedInsideAndNanOutside) {
+  const std::string input = data("quadratic_diamond.csv");
+  Ddt_result run = ddt({"fit", "--input", input, "--grid", "41", "--grid-out", path("grid.csv"),
+                        "--triangles-out", path("dt.txt"), "--report", path("r.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  expect_quadratic_on_grid(read_csv(path("grid.csv")), true);
+
+  // the same triangles given explicitly go through the 3D element on z = 0: same spline
+  run = ddt({"fit", "--input", input, "--triangles", path("dt.txt"), "--grid", "41", "--grid-out",
+             path("grid_given.csv"), "--report", path("r_given.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  expect_quadratic_on_grid(read_csv(path("grid_given.csv")), true);
+  const auto delaunay = report(path("r.json")), given = report(path("r_given.json"));
+  EXPECT_EQ(given.get<std::string>("triangulation"), "given");
+  expect_relative(given.get<double>("energy"), delaunay.get<double>("energy"), 1e-12);
+  // the analytic energy of the quadratic: (q_xx^2 + 2 q_xy^2 + q_yy^2) * area, area = 1/2
+  expect_relative(delaunay.get<double>("energy"), (1.8 * 1.8 + 2 * 1.3 * 1.3 + 1.2 * 1.2) * 0.5,
+                  1e-9);
+
+  // as data on a surface (z = 0, fz = 0) the same triangles give the same spline again
+  {
+    const Csv planar = read_csv(input);
+    std::ofstream out(path("surface.csv"));
+    out.precision(17);
+    out << "x,y,z,f,fx,fy,fz\n";
+    for (const auto& r : planar.rows)
+      out << r[0] << ',' << r[1] << ",0," << r[2] << ',' << r[3] << ',' << r[4] << ",0\n";
+  }
+  write_text(path("q3.csv"), "x,y,z\n0.5,0.25,0\n0.5,0.25,2\n");
+  run =
+      ddt({"fit", "--input", path("surface.csv"), "--triangles", path("dt.txt"), "--query",
+           path("q3.csv"), "--query-out", path("q3_out.csv"), "--report", path("r_surface.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto surface = report(path("r_surface.json"));
+  EXPECT_EQ(surface.get<std::string>("mode"), "surface");
+  expect_relative(surface.get<double>("energy"), delaunay.get<double>("energy"), 1e-12);
+  EXPECT_NEAR(surface.get<double>("query.max_distance"), 2.0, 1e-12);
+  const Csv q3 = read_csv(path("q3_out.csv"));
+  ASSERT_EQ(q3.header, (std::vector<std::string>{"x", "y", "z", "s"}));
+  ASSERT_EQ(q3.rows.size(), 2u);
+  // a point off the surface is evaluated at its closest point
+  for (const auto& row : q3.rows)
+    EXPECT_NEAR(row[3], quadratic(0.5, 0.25), 1e-10);
+
+  run = ddt({"fit", "--input", input, "--extrapolation", "linear", "--grid", "41", "--grid-out",
+             path("grid_linear.csv"), "--report", path("r_linear.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  expect_quadratic_on_grid(read_csv(path("grid_linear.csv")), false);
+  EXPECT_EQ(report(path("r_linear.json")).get<int>("outside_queries"), 0);
+}
+
+TEST_F(DdtCli, QueriesOnPlanarData) {
+  write_text(path("q.csv"), "y,x\n0.5,0.5\n0.25,0.5\n0.01,0.01\n");
+  const Ddt_result run =
+      ddt({"fit", "--input", data("quadratic_diamond.csv"), "--query", path("q.csv"), "--query-out",
+           path("out.csv"), "--report", path("r.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const Csv out = read_csv(path("out.csv"));
+  ASSERT_EQ(out.header, (std::vector<std::string>{"x", "y", "s"}));
+  ASSERT_EQ(out.rows.size(), 3u);
+  EXPECT_NEAR(out.rows[1][0], 0.5, 0);
+  EXPECT_NEAR(out.rows[1][1], 0.25, 0);
+  EXPECT_NEAR(out.rows[1][2], quadratic(0.5, 0.25), 1e-10);
+  EXPECT_TRUE(std::isnan(out.rows[2][2]));
+  EXPECT_EQ(report(path("r.json")).get<int>("outside_queries"), 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Malformed input: exit status 2 and a message naming the file and the line.
+
+struct Bad_case {
+  const char* name;
+  const char* data;      // contents of bad.csv
+  const char* triangles; // contents of tri.txt, or nullptr for Delaunay
+  const char* expected;  // must appear in the message ("FILE" = the path of the file)
+  const char* detail;    // another part of the message
+};
+
+const char* const square = "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0,0\n0,1,1,0,0\n1,1,1,0,0\n";
+
+const Bad_case bad_cases[] = {
+    {"not a number", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0,0\nabc,1,1,0,0\n", nullptr, "bad.csv:4",
+     "'abc' is not a number"},
+    {"nan", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,nan,0,0\n0,1,1,0,0\n", nullptr, "bad.csv:3", "'nan'"},
+    {"inf", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0,0\n0,1,1,-inf,0\n", nullptr, "bad.csv:4", "'-inf'"},
+    {"column count", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0\n0,1,1,0,0\n", nullptr, "bad.csv:3",
+     "expected 5"},
+    {"missing header", "0,0,1,0,0\n1,0,1,0,0\n0,1,1,0,0\n", nullptr, "bad.csv:1", "header"},
+    {"unknown column", "x,y,f,fx,fy,w\n0,0,1,0,0,0\n", nullptr, "bad.csv:1", "'w'"},
+    {"no gradients", "x,y,f\n0,0,1\n1,0,1\n0,1,1\n", nullptr, "bad.csv:1", "ddt optimize"},
+    {"too few sites", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0,0\n", nullptr, "bad.csv:3",
+     "at least 3 sites"},
+    {"collinear", "x,y,f,fx,fy\n0,0,1,0,0\n1,1,1,0,0\n3,3,1,0,0\n", nullptr, "bad.csv:2",
+     "collinear"},
+    {"duplicate", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0,0\n0,1,1,0,0\n1,0,2,0,0\n", nullptr, "bad.csv:5",
+     "line 3"},
+    {"surface without triangles", "x,y,z,f,fx,fy,fz\n0,0,0,1,0,0,0\n1,0,0,1,0,0,0\n0,1,0,1,0,0,0\n",
+     nullptr, "bad.csv:1", "surface data needs --triangles FILE"},
+    {"index out of range", square, "0 1 3\n0 3 7\n", "tri.txt:2", "out of range"},
+    {"not an index", square, "0 1 3\n0 3 x\n", "tri.txt:2", "'x'"},
+    {"two indices", square, "0 1 3\n0 3\n", "tri.txt:2", "expected 3"},
+    {"repeated vertex", square, "0 1 3\n0 3 3\n", "tri.txt:2", "repeats a vertex"},
+    {"degenerate", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0,0\n2,0,1,0,0\n0,1,1,0,0\n", "0 2 3\n0 1 2\n",
+     "tri.txt:2", "collinear"},
+    {"inconsistent orientation", square, "0 1 3\n0 1 2\n", "tri.txt:2", "orientation"},
+    {"non-manifold edge",
+     "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0,0\n0,1,1,0,0\n0,-1,1,0,0\n0.5,-2,1,0,0\n",
+     "0 1 2\n1 0 3\n1 0 4\n", "tri.txt:3", "non-manifold"},
+    {"non-manifold vertex",
+     "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0,0\n0,1,1,0,0\n-1,0,1,0,0\n0,-1,1,0,0\n", "0 1 2\n0 3 4\n",
+     "tri.txt:2", "non-manifold"},
+    // consistent as a mesh, but the second triangle lies on the same side of edge 1-2 as the first
+    {"folded", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0,0\n0,1,1,0,0\n0.2,0.2,1,0,0\n", "0 1 2\n2 1 3\n",
+     "tri.txt:2", "fold"},
+    {"reversed duplicate", square, "0 1 2\n2 1 0\n", "tri.txt:2", "repeats the triangle"},
+    {"overlap",
+     "x,y,f,fx,fy\n0,0,1,0,0\n2,0,1,0,0\n0,2,1,0,0\n0.5,0.5,1,0,0\n3,0.5,1,0,0\n0.5,3,1,0,0\n",
+     "0 1 2\n3 4 5\n", "tri.txt:2", "overlaps the triangle on line 1"},
+    {"unused row", square, "0 1 2\n", "bad.csv:5", "no triangle"},
+    {"no triangles", square, "# nothing\n", "tri.txt", "no triangles"},
+};
+
+TEST_F(DdtCli, MalformedFilesGiveExitStatus2AndFileLine) {
+  for (const Bad_case& c : bad_cases) {
+    SCOPED_TRACE(c.name);
+    write_text(path("bad.csv"), c.data);
+    std::vector<std::string> args = {"fit", "--input", path("bad.csv")};
+    if (c.triangles) {
+      write_text(path("tri.txt"), c.triangles);
+      args.insert(args.end(), {"--triangles", path("tri.txt")});
+    }
+    const Ddt_result run = ddt(args);
+    EXPECT_EQ(run.status, 2) << run.err;
+    EXPECT_NE(run.err.find(c.expected), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find(c.detail), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.compare(0, 7, "error: "), 0) << run.err;
+  }
+}
+
+TEST_F(DdtCli, AcceptsWindowsLineEndingsAndByteOrderMark) {
+  write_text(path("bom.csv"), "\xEF\xBB\xBFx,y,f,fx,fy\r\n0,0,1,0,0\r\n1,0,1,0,0\r\n"
+                              "0,1,1,0,0\r\n\r\n1,1,1,0,0\r\n");
+  const Ddt_result run = ddt({"fit", "--input", path("bom.csv"), "--report", path("r.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(report(path("r.json")).get<int>("vertices"), 4);
+}
+
+TEST_F(DdtCli, BadUsageGivesExitStatus2) {
+  write_text(path("ok.csv"), square);
+  const std::string ok = path("ok.csv");
+  write_text(path("tri.txt"), "0 1 3\n0 3 2\n");
+  const struct {
+    std::vector<std::string> args;
+    const char* expected;
+  } cases[] = {
+      {{"fit", "--input", ok, "--bogus"}, "--bogus"},
+      {{"fit", "--input"}, "--input needs a value"},
+      {{"fit"}, "--input"},
+      {{"fit", "--input", path("missing.csv")}, "missing.csv"},
+      {{"fit", "--input", ok, "--triangles", path("missing.txt")}, "missing.txt"},
+      {{"fit", "--input", ok, "--extrapolation", "linear", "--triangles", path("tri.txt")},
+       "linear extrapolation needs the Delaunay triangulation"},
+      {{"fit", "--input", ok, "--extrapolation", "cubic"}, "cubic"},
+      {{"fit", "--input", ok, "--gradients", "estimated"}, "ddt optimize"},
+      {{"fit", "--input", ok, "--grid", "ten", "--grid-out", path("g.csv")}, "--grid"},
+      {{"fit", "--input", ok, "--grid", "10"}, "--grid-out"},
+      {{"fit", "--input", ok, "--mesh-out", path("m.stl")}, ".off or .ply"},
+      {{"fit", "--input", ok, "--input", ok}, "twice"},
+      {{"fit", "--input", dir_.string()}, "Is a directory"},
+      {{"fit", "--input", ok, "--mesh-out", path("no/such/dir/m.off")}, "cannot write"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.expected);
+    const Ddt_result run = ddt(c.args);
+    EXPECT_EQ(run.status, 2) << run.err;
+    EXPECT_NE(run.err.find(c.expected), std::string::npos) << run.err;
+  }
+}
+
+} // namespace

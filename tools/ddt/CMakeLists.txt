@@ -1,0 +1,12 @@
+# The `ddt` command-line tool; the binary goes to <build>/bin so scripts can find it easily.
+file(GLOB DDT_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT DDT_TOOL_SOURCES)
+  message(STATUS "tools/ddt: no *.cpp files yet, ddt not built")
+  return()
+endif()
+
+add_executable(ddt ${DDT_TOOL_SOURCES})
+target_link_libraries(ddt PRIVATE CGAL::Data_dependent_triangulation)
+target_precompile_headers(ddt PRIVATE ddt_pch.h)
+set_target_properties(ddt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+ddt_setup_target(ddt)

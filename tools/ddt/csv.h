@@ -1,0 +1,224 @@
+// Reading and writing the small text formats of the ddt program. Every value read keeps the line it
+// came from, so that an error names the file and the line (`data.csv:7: 'abc' is not a number`).
+#ifndef DDT_TOOL_CSV_H
+#define DDT_TOOL_CSV_H
+
+#include "errors.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace ddt {
+
+inline std::string trim(const std::string& s) {
+  const char* space = " \t\r\n";
+  const std::size_t first = s.find_first_not_of(space);
+  if (first == std::string::npos)
+    return std::string();
+  return s.substr(first, s.find_last_not_of(space) - first + 1);
+}
+
+inline std::vector<std::string> split(const std::string& line, char separator) {
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t end = line.find(separator, start);
+    fields.push_back(trim(line.substr(start, end - start)));
+    if (end == std::string::npos)
+      return fields;
+    start = end + 1;
+  }
+}
+
+inline std::string join(const std::vector<std::string>& items, const std::string& separator) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    out += (i ? separator : "") + items[i];
+  return out;
+}
+
+/// Parses a whole field as a double; false if it is not a number (trailing garbage included).
+inline bool parse_double(const std::string& field, double& value) {
+  if (field.empty())
+    return false;
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(field.c_str(), &end);
+  // ERANGE on underflow still gives a usable (denormal or zero) value; overflow gives inf.
+  return end == field.c_str() + field.size();
+}
+
+/// Shortest text that reads back as the same double (`nan` for NaN).
+inline std::string format_double(double x) {
+  if (std::isnan(x))
+    return "nan";
+  char buffer[32];
+  for (int precision = 15; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, x);
+    if (std::strtod(buffer, nullptr) == x)
+      break;
+  }
+  return buffer;
+}
+
+/// The lines of a text file that carry content, with their 1-based numbers: blank lines and lines
+/// starting with '#' are skipped.
+class Line_reader {
+public:
+  explicit Line_reader(const std::string& path) : path_(path), in_(path) {
+    if (!in_)
+      throw Input_error("cannot read " + path + ": " + std::strerror(errno));
+    // a directory opens fine on Linux and only fails on the first read
+    if (std::filesystem::is_directory(path))
+      throw Input_error("cannot read " + path + ": " + std::strerror(EISDIR));
+  }
+  const std::string& path() const { return path_; }
+  std::size_t line_number() const { return line_number_; }
+
+  bool next(std::string& line) {
+    while (std::getline(in_, line)) {
+      ++line_number_;
+      // a UTF-8 byte order mark (spreadsheet exports) is not part of the first column's name
+      if (line_number_ == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0)
+        line.erase(0, 3);
+      line = trim(line);
+      if (!line.empty() && line[0] != '#')
+        return true;
+    }
+    if (in_.bad())
+      throw Input_error(path_, line_number_, "read error");
+    return false;
+  }
+
+private:
+  std::string path_;
+  std::ifstream in_;
+  std::size_t line_number_ = 0;
+};
+
+/// A CSV file of numbers under a header line naming the columns. Read in two steps, so that the
+/// caller can check the header (and choose a mode from it) before any row is parsed.
+class Csv_reader {
+public:
+  explicit Csv_reader(const std::string& path) : lines_(path) {
+    std::string line;
+    if (!lines_.next(line))
+      throw Input_error(path, 0, "empty file: expected a header line naming the columns");
+    header_line_ = lines_.line_number();
+    columns_ = split(line, ',');
+    std::set<std::string> seen;
+    for (const std::string& name : columns_) {
+      double number;
+      if (parse_double(name, number))
+        throw Input_error(path, header_line_,
+                          "missing header: the first line '" + line +
+                              "' holds numbers; expected column names such as x,y,f");
+      if (name.empty())
+        throw Input_error(path, header_line_, "empty column name in the header");
+      if (!seen.insert(name).second)
+        throw Input_error(path, header_line_, "column '" + name + "' appears twice in the header");
+    }
+  }
+
+  const std::string& path() const { return lines_.path(); }
+  std::size_t header_line() const { return header_line_; }
+  const std::vector<std::string>& columns() const { return columns_; }
+  bool has(const std::string& name) const { return index_of(name) < columns_.size(); }
+  std::size_t index_of(const std::string& name) const {
+    std::size_t i = 0;
+    while (i < columns_.size() && columns_[i] != name)
+      ++i;
+    return i;
+  }
+
+  /// Throws an error naming every column outside `known`.
+  void reject_unknown_columns(const std::set<std::string>& known,
+                              const std::string& expected) const {
+    std::vector<std::string> unknown;
+    for (const std::string& name : columns_)
+      if (!known.count(name))
+        unknown.push_back("'" + name + "'");
+    if (!unknown.empty())
+      throw Input_error(path(), header_line_,
+                        std::string(unknown.size() == 1 ? "unknown column " : "unknown columns ") +
+                            join(unknown, ", ") + " (expected " + expected + ")");
+  }
+
+  /// Reads one data row into `values` (one finite number per column); false at the end.
+  bool next_row(std::vector<double>& values) {
+    std::string line;
+    if (!lines_.next(line))
+      return false;
+    const std::vector<std::string> fields = split(line, ',');
+    if (fields.size() != columns_.size())
+      throw Input_error(path(), lines_.line_number(),
+                        std::to_string(fields.size()) + " fields, expected " +
+                            std::to_string(columns_.size()) + " (" + join(columns_, ",") + ")");
+    values.resize(fields.size());
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      if (!parse_double(fields[i], values[i]))
+        throw Input_error(path(), lines_.line_number(),
+                          (fields[i].empty() ? std::string("empty field")
+                                             : "'" + fields[i] + "' is not a number") +
+                              " (column " + columns_[i] + ")");
+      if (!std::isfinite(values[i]))
+        throw Input_error(path(), lines_.line_number(),
+                          "'" + fields[i] + "' is not a finite number (column " + columns_[i] +
+                              ")");
+    }
+    return true;
+  }
+  std::size_t line_number() const { return lines_.line_number(); }
+
+private:
+  Line_reader lines_;
+  std::size_t header_line_ = 0;
+  std::vector<std::string> columns_;
+};
+
+/// Where the rows of a data file came from, for messages about a row ("row 3 (data.csv:5)").
+struct Row_origin {
+  std::string path;
+  std::vector<std::size_t> lines;
+  std::string line(std::size_t row) const { return path + ":" + std::to_string(lines[row]); }
+  std::string describe(std::size_t row) const {
+    return "row " + std::to_string(row) + " (" + line(row) + ")";
+  }
+};
+
+/// Writes a CSV file; errors (unwritable path, full disk) name the file.
+class Csv_writer {
+public:
+  Csv_writer(const std::string& path, const std::vector<std::string>& columns)
+      : path_(path), out_(path) {
+    if (!out_)
+      throw Input_error("cannot write " + path + ": " + std::strerror(errno));
+    out_ << join(columns, ",") << '\n';
+  }
+  void write_row(const std::vector<double>& values) {
+    for (std::size_t i = 0; i < values.size(); ++i)
+      out_ << (i ? "," : "") << format_double(values[i]);
+    out_ << '\n';
+  }
+  void close() {
+    out_.close();
+    if (!out_)
+      throw Input_error("cannot write " + path_ + ": write failed");
+  }
+
+private:
+  std::string path_;
+  std::ofstream out_;
+};
+
+} // namespace ddt
+
+#endif // DDT_TOOL_CSV_H

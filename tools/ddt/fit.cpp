@@ -1,0 +1,662 @@
+// `ddt fit`: reads sites with values and gradients, builds the Clough-Tocher spline over the
+// Delaunay triangulation (planar data) or over a given triangulation (planar data or data on a
+// surface in R^3), and writes its energy, evaluations and sampled surface.
+#include "fit.h"
+
+#include "csv.h"
+#include "errors.h"
+#include "json_report.h"
+#include "options.h"
+#include "triangles.h"
+
+#include <CGAL/Clough_tocher_interpolant_2.h>
+#include <CGAL/Clough_tocher_interpolant_3.h>
+#include <CGAL/Data_dependent_triangulation/parameters.h>
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace ddt {
+namespace {
+
+namespace DDT = CGAL::Data_dependent_triangulation;
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_2 Point_2;
+typedef K::Point_3 Point_3;
+typedef K::Vector_2 Vector_2;
+typedef K::Vector_3 Vector_3;
+typedef CGAL::Surface_mesh<Point_3> Mesh;
+typedef Mesh::Vertex_index Vertex_index;
+typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K> Vertex_base;
+typedef CGAL::Triangulation_data_structure_2<Vertex_base, CGAL::Triangulation_face_base_2<K>> Tds;
+typedef CGAL::Delaunay_triangulation_2<K, Tds> Delaunay;
+
+const char* const fit_usage =
+    "usage: ddt fit --input FILE.csv [options]\n"
+    "\n"
+    "Fits the C1 Clough-Tocher spline (cubic on the three micro-triangles of every triangle) to\n"
+    "values and gradients at the sites and reports its thin-plate energy.\n"
+    "\n"
+    "Input (--input FILE.csv): a header naming the columns (any order), then one site a line;\n"
+    "blank lines and lines starting with '#' are skipped. The columns choose the mode:\n"
+    "  x,y,f,fx,fy         planar data: values f and gradients (fx, fy) at sites (x, y)\n"
+    "  x,y,z,f,fx,fy,fz    data on a surface in R^3 (needs --triangles): values of f(x, y, z) and\n"
+    "                      3D gradients; each triangle carries the element in its own plane\n"
+    "  x,y,z               parametric surface mode (needs --triangles): the three coordinates are\n"
+    "                      interpolated as vector-valued data (Sharma and Sha), so the spline is "
+    "a\n"
+    "                      C1 surface through the points. The gradient of coordinate c at a "
+    "vertex\n"
+    "                      is row c of the tangent-plane projector I - n n^T, n the unit vertex\n"
+    "                      normal (CGAL::Polygon_mesh_processing::compute_vertex_normals); the\n"
+    "                      energy is the sum of the three coordinates' energies.\n"
+    "  Without fx,fy(,fz) (x,y,f or x,y,z,f) the gradients are missing: estimators come with\n"
+    "  'ddt optimize'. Exact duplicate sites are an error (never merged).\n"
+    "\n"
+    "Options:\n"
+    "  --input FILE.csv        the data (required)\n"
+    "  --triangles FILE        use this triangulation instead of Delaunay: one triangle a line,\n"
+    "                          three 0-based row indices of the input (commas or spaces); it\n"
+    "                          must be a manifold, consistently oriented mesh of non-degenerate\n"
+    "                          triangles using every row (planar: not folded or overlapping)\n"
+    "  --gradients given       the vertex gradients are the input's columns (the only choice so\n"
+    "                          far, and the default; not for x,y,z data, whose gradients come\n"
+    "                          from the vertex normals)\n"
+    "  --extrapolation MODE    none (default): 'nan' outside the triangulation; linear: the\n"
+    "                          linear Taylor polynomial at the nearest boundary point (planar\n"
+    "                          Delaunay only)\n"
+    "  --report FILE.json      write the run report there (default: standard output): vertices,\n"
+    "                          triangles, energy, min_angle_deg, outside_queries, seconds, ...\n"
+    "  --grid N --grid-out FILE.csv\n"
+    "                          evaluate on an N x N grid over the bounding box of the sites\n"
+    "                          (planar data; columns x,y,s)\n"
+    "  --query FILE.csv --query-out FILE.csv\n"
+    "                          evaluate at the points of FILE.csv (columns x,y; x,y,z for data on\n"
+    "                          a surface, evaluated at the closest point of the mesh); writes the\n"
+    "                          query columns and s (sx,sy,sz in parametric mode)\n"
+    "  --mesh-out FILE.off|.ply\n"
+    "                          write the sampled spline surface: planar data as the height field\n"
+    "                          (x, y, s); surface data as points of the mesh with the vertex\n"
+    "                          property 'value' (kept by .ply only); parametric mode as the\n"
+    "                          spline surface itself\n"
+    "  --subdivisions K        each triangle is sampled as K^2 triangles (default 8)\n"
+    "  --triangles-out FILE    write the triangulation used, in the --triangles format\n"
+    "  --help                  this text\n"
+    "\n"
+    "Exit status: 0 on success, 2 on bad usage or input (the message names the file and line),\n"
+    "1 on an internal error.\n";
+
+enum class Mode { planar, surface, parametric };
+
+const char* mode_name(Mode mode) {
+  switch (mode) {
+  case Mode::planar:
+    return "planar";
+  case Mode::surface:
+    return "surface";
+  case Mode::parametric:
+    return "parametric";
+  }
+  return "";
+}
+
+struct Fit_options {
+  std::string input, triangles, report, grid_out, query, query_out, mesh_out, triangles_out;
+  bool gradients_option = false;
+  std::string extrapolation_name = "none";
+  DDT::Extrapolation extrapolation = DDT::Extrapolation::none;
+  std::size_t grid = 0, subdivisions = 8;
+};
+
+Fit_options parse_fit_options(const std::vector<std::string>& args) {
+  const Options options("ddt fit", args,
+                        {"--input", "--triangles", "--gradients", "--extrapolation", "--report",
+                         "--grid", "--grid-out", "--query", "--query-out", "--mesh-out",
+                         "--subdivisions", "--triangles-out"},
+                        {});
+  Fit_options o;
+  if (!options.has("--input"))
+    throw Input_error("ddt fit needs --input FILE (see ddt fit --help)");
+  o.input = options.get("--input");
+  o.triangles = options.get("--triangles");
+  o.report = options.get("--report");
+  o.mesh_out = options.get("--mesh-out");
+  o.triangles_out = options.get("--triangles-out");
+  if (options.has("--gradients")) {
+    if (options.get("--gradients") != "given")
+      throw Input_error("unknown value '" + options.get("--gradients") +
+                        "' for --gradients: the only choice is 'given' (gradient estimators come "
+                        "with 'ddt optimize')");
+    o.gradients_option = true;
+  }
+  o.extrapolation_name = options.get("--extrapolation", "none");
+  if (o.extrapolation_name == "linear")
+    o.extrapolation = DDT::Extrapolation::linear_from_nearest_boundary_point;
+  else if (o.extrapolation_name != "none")
+    throw Input_error("unknown value '" + o.extrapolation_name +
+                      "' for --extrapolation: expected none or linear");
+  if (o.extrapolation != DDT::Extrapolation::none && !o.triangles.empty())
+    throw Input_error("linear extrapolation needs the Delaunay triangulation (drop --triangles)");
+  options.require_together("--grid", "--grid-out");
+  options.require_together("--query", "--query-out");
+  o.grid = options.get_integer("--grid", 2, 10000, 0);
+  o.grid_out = options.get("--grid-out");
+  o.query = options.get("--query");
+  o.query_out = options.get("--query-out");
+  if (options.has("--subdivisions") && o.mesh_out.empty())
+    throw Input_error("option --subdivisions needs --mesh-out");
+  o.subdivisions = options.get_integer("--subdivisions", 1, 1000, 8);
+  if (!o.mesh_out.empty()) {
+    const std::size_t dot = o.mesh_out.rfind('.');
+    std::string extension = dot == std::string::npos ? std::string() : o.mesh_out.substr(dot + 1);
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (extension != "off" && extension != "ply")
+      throw Input_error("--mesh-out needs a file name ending in .off or .ply, got '" + o.mesh_out +
+                        "'");
+  }
+  return o;
+}
+
+/// The sites and their data. Planar sites have z = 0 and gradients (fx, fy, 0), so that the
+/// same points serve the Delaunay triangulation and a mesh in the plane z = 0.
+struct Sites {
+  Mode mode = Mode::planar;
+  Row_origin origin;
+  std::size_t header_line = 0;
+  std::vector<Point_3> points;
+  std::vector<double> values;      // empty in parametric mode
+  std::vector<Vector_3> gradients; // empty in parametric mode
+};
+
+Sites read_sites(const Fit_options& o) {
+  Csv_reader csv(o.input);
+  const std::string expected = "x,y,f,fx,fy or x,y,z,f,fx,fy,fz or x,y,z";
+  csv.reject_unknown_columns({"x", "y", "z", "f", "fx", "fy", "fz"}, expected);
+  auto fail = [&](const std::string& message) {
+    throw Input_error(o.input, csv.header_line(), message);
+  };
+  for (const char* name : {"x", "y"})
+    if (!csv.has(name))
+      fail(std::string("no column '") + name + "' (expected " + expected + ")");
+  Sites sites;
+  sites.origin.path = o.input;
+  sites.header_line = csv.header_line();
+  sites.mode = !csv.has("z") ? Mode::planar : csv.has("f") ? Mode::surface : Mode::parametric;
+  if (sites.mode == Mode::planar && !csv.has("f"))
+    fail("no column 'f' (expected " + expected + ")");
+  if (sites.mode == Mode::planar && csv.has("fz"))
+    fail("column 'fz' needs a column 'z'");
+
+  std::vector<std::string> gradient_columns = {"fx", "fy"};
+  if (sites.mode != Mode::planar)
+    gradient_columns.push_back("fz");
+  std::vector<std::string> present, missing;
+  for (const std::string& c : gradient_columns)
+    (csv.has(c) ? present : missing).push_back(c);
+  if (sites.mode == Mode::parametric) {
+    if (!present.empty())
+      fail("x,y,z data (parametric surface mode) takes its gradients from the vertex normals; "
+           "unexpected column '" +
+           present[0] + "'");
+    if (o.gradients_option)
+      throw Input_error("--gradients given does not apply to x,y,z data (parametric surface "
+                        "mode), whose gradients come from the vertex normals");
+  } else if (present.empty()) {
+    fail("no gradient columns (" + join(gradient_columns, ",") +
+         "): --gradients given (the only choice so far) needs them; gradient estimators come "
+         "with 'ddt optimize'");
+  } else if (!missing.empty()) {
+    fail("column '" + present[0] + "' needs column '" + missing[0] + "'");
+  }
+
+  // index_of() of an absent column is columns().size(): such a column reads as 0
+  const std::size_t ix = csv.index_of("x"), iy = csv.index_of("y"), iz = csv.index_of("z"),
+                    jf = csv.index_of("f"), jx = csv.index_of("fx"), jy = csv.index_of("fy"),
+                    jz = csv.index_of("fz");
+  const std::size_t none = csv.columns().size();
+  std::vector<double> row;
+  while (csv.next_row(row)) {
+    auto at = [&](std::size_t i) { return i == none ? 0.0 : row[i]; };
+    sites.points.emplace_back(at(ix), at(iy), at(iz));
+    if (sites.mode != Mode::parametric) {
+      sites.values.push_back(at(jf));
+      sites.gradients.emplace_back(at(jx), at(jy), at(jz));
+    }
+    sites.origin.lines.push_back(csv.line_number());
+  }
+  if (sites.points.size() < 3)
+    throw Input_error(o.input, csv.line_number(),
+                      "the data ends after " + std::to_string(sites.points.size()) +
+                          " row(s): at least 3 sites are needed");
+  return sites;
+}
+
+std::string format_point(const Point_3& p, Mode mode) {
+  std::string s = "(" + format_double(p.x()) + ", " + format_double(p.y());
+  if (mode != Mode::planar)
+    s += ", " + format_double(p.z());
+  return s + ")";
+}
+
+/// Exact duplicates would give two values at one point; report them instead of merging.
+void check_distinct_sites(const Sites& sites) {
+  std::vector<std::size_t> order(sites.points.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  auto key = [&](std::size_t i) {
+    const Point_3& p = sites.points[i];
+    return std::make_tuple(p.x(), p.y(), p.z(), i);
+  };
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  std::size_t duplicates = 0, first = 0, second = std::numeric_limits<std::size_t>::max();
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (sites.points[order[k]] == sites.points[order[k - 1]]) {
+      ++duplicates;
+      if (order[k] < second)
+        std::tie(first, second) = std::make_tuple(order[k - 1], order[k]);
+    }
+  if (duplicates == 0)
+    return;
+  throw Input_error(sites.origin.line(second), 0,
+                    "site " + format_point(sites.points[second], sites.mode) +
+                        " is an exact duplicate of the site on line " +
+                        std::to_string(sites.origin.lines[first]) +
+                        "; duplicates are never merged: remove or perturb one (" +
+                        std::to_string(duplicates) + " duplicate(s) in all)");
+}
+
+class Stopwatch {
+public:
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+struct Timings {
+  double triangulation = 0, gradients = 0, energy = 0, evaluation = 0, sampling = 0;
+};
+
+/// What every mode provides to the common output stage. `evaluate(q, s, d2)` writes the value(s)
+/// at q to s and the squared distance from q to the triangulation to d2; false if q is outside.
+struct Fitted {
+  std::string triangulation, gradients;
+  std::vector<Triangle> triangles; // row indices, in the orientation used
+  std::vector<std::string> value_columns;
+  std::function<double()> energy;
+  std::function<bool(const Point_3&, double*, double&)> evaluate;
+  std::function<void(Mesh&, std::size_t)> sample;
+};
+
+double min_angle_degrees(const Sites& sites, const std::vector<Triangle>& triangles) {
+  double min_angle = 180;
+  for (const Triangle& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      const Vector_3 u = sites.points[t[(k + 1) % 3]] - sites.points[t[k]];
+      const Vector_3 v = sites.points[t[(k + 2) % 3]] - sites.points[t[k]];
+      // atan2 stays accurate for angles near 0 and 180 degrees, unlike acos
+      const double angle = std::atan2(std::sqrt(CGAL::cross_product(u, v).squared_length()), u * v);
+      min_angle = std::min(min_angle, angle * 180 / CGAL_PI);
+    }
+  return min_angle;
+}
+
+double grid_coordinate(double low, double high, std::size_t i, std::size_t n) {
+  return i + 1 == n ? high
+                    : low + (high - low) * static_cast<double>(i) / static_cast<double>(n - 1);
+}
+
+Json_object evaluate_grid(const Fit_options& o, const Sites& sites, const Fitted& fitted,
+                          std::size_t& outside, Timings& timings) {
+  const CGAL::Bbox_3 box = CGAL::bbox_3(sites.points.begin(), sites.points.end());
+  const std::size_t n = o.grid;
+  Csv_writer out(o.grid_out, {"x", "y", "s"});
+  std::vector<double> row(n);
+  std::size_t grid_outside = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double y = grid_coordinate(box.ymin(), box.ymax(), j, n);
+    const Stopwatch watch;
+    // serpentine order: each query starts next to the previous one, so point location walks little
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = j % 2 == 0 ? k : n - 1 - k;
+      double squared_distance;
+      if (!fitted.evaluate(Point_3(grid_coordinate(box.xmin(), box.xmax(), i, n), y, 0), &row[i],
+                           squared_distance)) {
+        row[i] = std::numeric_limits<double>::quiet_NaN();
+        ++grid_outside;
+      }
+    }
+    timings.evaluation += watch.seconds();
+    for (std::size_t i = 0; i < n; ++i)
+      out.write_row({grid_coordinate(box.xmin(), box.xmax(), i, n), y, row[i]});
+  }
+  out.close();
+  outside += grid_outside;
+  return Json_object()
+      .add("n", n)
+      .add("points", n * n)
+      .add("outside", grid_outside)
+      .add("xmin", box.xmin())
+      .add("xmax", box.xmax())
+      .add("ymin", box.ymin())
+      .add("ymax", box.ymax())
+      .add("file", o.grid_out);
+}
+
+Json_object evaluate_queries(const Fit_options& o, const Sites& sites, const Fitted& fitted,
+                             std::size_t& outside, Timings& timings) {
+  Csv_reader csv(o.query);
+  const std::vector<std::string> columns = sites.mode == Mode::planar
+                                               ? std::vector<std::string>{"x", "y"}
+                                               : std::vector<std::string>{"x", "y", "z"};
+  const std::string expected = join(columns, ",") + " for " + mode_name(sites.mode) + " data";
+  csv.reject_unknown_columns({columns.begin(), columns.end()}, expected);
+  for (const std::string& c : columns)
+    if (!csv.has(c))
+      throw Input_error(o.query, csv.header_line(),
+                        "no column '" + c + "' (expected " + expected + ")");
+  std::vector<Point_3> queries;
+  std::vector<double> row;
+  while (csv.next_row(row))
+    queries.emplace_back(row[csv.index_of("x")], row[csv.index_of("y")],
+                         columns.size() == 3 ? row[csv.index_of("z")] : 0.0);
+
+  const std::size_t m = fitted.value_columns.size();
+  std::vector<double> values(queries.size() * m);
+  std::size_t query_outside = 0;
+  double max_squared_distance = 0;
+  const Stopwatch watch;
+  for (std::size_t q = 0; q < queries.size(); ++q) {
+    double squared_distance = 0;
+    if (!fitted.evaluate(queries[q], &values[q * m], squared_distance)) {
+      std::fill_n(&values[q * m], m, std::numeric_limits<double>::quiet_NaN());
+      ++query_outside;
+    } else {
+      max_squared_distance = std::max(max_squared_distance, squared_distance);
+    }
+  }
+  timings.evaluation += watch.seconds();
+
+  std::vector<std::string> header = columns;
+  header.insert(header.end(), fitted.value_columns.begin(), fitted.value_columns.end());
+  Csv_writer out(o.query_out, header);
+  for (std::size_t q = 0; q < queries.size(); ++q) {
+    std::vector<double> line = {queries[q].x(), queries[q].y()};
+    if (columns.size() == 3)
+      line.push_back(queries[q].z());
+    line.insert(line.end(), values.begin() + q * m, values.begin() + (q + 1) * m);
+    out.write_row(line);
+  }
+  out.close();
+  outside += query_outside;
+  Json_object report;
+  report.add("points", queries.size()).add("outside", query_outside);
+  // on a surface every query is evaluated at its closest point of the mesh: say how far that was
+  if (sites.mode != Mode::planar)
+    report.add("max_distance", std::sqrt(max_squared_distance));
+  return report.add("file", o.query).add("output", o.query_out);
+}
+
+void write_triangles(const std::string& path, const std::vector<Triangle>& triangles) {
+  std::ofstream out(path);
+  if (!out)
+    throw Input_error("cannot write " + path);
+  for (const Triangle& t : triangles)
+    out << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  out.close();
+  if (!out)
+    throw Input_error("cannot write " + path + ": write failed");
+}
+
+/// The output stage shared by all modes: energy, grid, queries, sampled mesh, report.
+void finish(const Fit_options& o, const Sites& sites, const Fitted& fitted, Timings& timings) {
+  Json_object report;
+  report.add("command", "fit").add("input", o.input);
+  if (o.triangles.empty())
+    report.add_null("triangles_file");
+  else
+    report.add("triangles_file", o.triangles);
+  report.add("mode", mode_name(sites.mode))
+      .add("triangulation", fitted.triangulation)
+      .add("gradients", fitted.gradients)
+      .add("extrapolation", o.extrapolation_name)
+      .add("vertices", sites.points.size())
+      .add("triangles", fitted.triangles.size());
+
+  Stopwatch watch;
+  const double energy = fitted.energy();
+  timings.energy = watch.seconds();
+  report.add("energy", energy).add("min_angle_deg", min_angle_degrees(sites, fitted.triangles));
+
+  std::size_t outside = 0;
+  if (o.grid > 0)
+    report.add("grid", evaluate_grid(o, sites, fitted, outside, timings));
+  if (!o.query.empty())
+    report.add("query", evaluate_queries(o, sites, fitted, outside, timings));
+  report.add("outside_queries", outside);
+
+  if (!o.mesh_out.empty()) {
+    Mesh sampled;
+    watch = Stopwatch();
+    fitted.sample(sampled, o.subdivisions);
+    timings.sampling = watch.seconds();
+    // probe first: CGAL's writer would add its own message on stderr for an unwritable path
+    if (!std::ofstream(o.mesh_out) ||
+        !CGAL::IO::write_polygon_mesh(o.mesh_out, sampled, CGAL::parameters::stream_precision(17)))
+      throw Input_error("cannot write " + o.mesh_out);
+    report.add("mesh_out", Json_object()
+                               .add("file", o.mesh_out)
+                               .add("subdivisions", o.subdivisions)
+                               .add("vertices", std::size_t(sampled.number_of_vertices()))
+                               .add("triangles", std::size_t(sampled.number_of_faces())));
+  }
+  if (!o.triangles_out.empty())
+    write_triangles(o.triangles_out, fitted.triangles);
+
+  report.add("seconds", Json_object()
+                            .add("triangulation", timings.triangulation)
+                            .add("gradients", timings.gradients)
+                            .add("energy", timings.energy)
+                            .add("evaluation", timings.evaluation)
+                            .add("sampling", timings.sampling));
+  const std::string text = report.str() + "\n";
+  if (o.report.empty()) {
+    std::cout << text;
+    return;
+  }
+  std::ofstream out(o.report);
+  out << text;
+  out.close();
+  if (!out)
+    throw Input_error("cannot write " + o.report + ": " + std::strerror(errno));
+}
+
+/// Vertex data of the Delaunay triangulation: the row stored as vertex info indexes a vector.
+template <class T> struct Row_map {
+  typedef Delaunay::Vertex_handle key_type;
+  typedef T value_type;
+  typedef const T& reference;
+  typedef boost::readable_property_map_tag category;
+  const std::vector<T>* data;
+  friend reference get(const Row_map& map, key_type v) { return (*map.data)[v->info()]; }
+};
+
+void fit_delaunay(const Fit_options& o, const Sites& sites) {
+  Timings timings;
+  Stopwatch watch;
+  std::vector<std::pair<Point_2, std::size_t>> points;
+  for (std::size_t i = 0; i < sites.points.size(); ++i)
+    points.emplace_back(Point_2(sites.points[i].x(), sites.points[i].y()), i);
+  Delaunay dt;
+  dt.insert(points.begin(), points.end());
+  if (dt.dimension() < 2)
+    throw Input_error(sites.origin.line(0), 0,
+                      "all " + std::to_string(points.size()) + " sites (lines " +
+                          std::to_string(sites.origin.lines.front()) + " to " +
+                          std::to_string(sites.origin.lines.back()) +
+                          ") are collinear: there is no triangle to fit on");
+  timings.triangulation = watch.seconds();
+
+  watch = Stopwatch();
+  std::vector<Vector_2> gradients;
+  for (const Vector_3& g : sites.gradients)
+    gradients.emplace_back(g.x(), g.y());
+  timings.gradients = watch.seconds();
+
+  typedef DDT::Clough_tocher_interpolant_2<Delaunay, Row_map<double>, Row_map<Vector_2>>
+      Interpolant;
+  const Interpolant interpolant(dt, Row_map<double>{&sites.values}, Row_map<Vector_2>{&gradients},
+                                DDT::parameters::extrapolation(o.extrapolation));
+  Delaunay::Face_handle hint;
+  Fitted fitted;
+  fitted.triangulation = "delaunay";
+  fitted.gradients = "given";
+  for (Delaunay::Face_handle f : dt.finite_face_handles())
+    fitted.triangles.push_back(
+        {{f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()}});
+  fitted.value_columns = {"s"};
+  fitted.energy = [&] { return interpolant.thin_plate_energy(); };
+  fitted.evaluate = [&](const Point_3& q, double* s, double& squared_distance) {
+    squared_distance = 0;
+    const std::optional<double> value = interpolant.value(Point_2(q.x(), q.y()), hint);
+    if (value)
+      *s = *value;
+    return bool(value);
+  };
+  fitted.sample = [&](Mesh& mesh, std::size_t k) { interpolant.sample(mesh, k); };
+  finish(o, sites, fitted, timings);
+}
+
+void store(double value, double* s) { *s = value; }
+void store(const std::array<double, 3>& value, double* s) {
+  std::copy(value.begin(), value.end(), s);
+}
+
+/// The spline on the mesh of a given triangulation; Value is double (scalar data) or the three
+/// coordinates (parametric mode).
+template <class Value, class Gradient>
+void fit_mesh(const Fit_options& o, const Sites& sites, Mesh& mesh, const Triangle_list& triangles,
+              const std::vector<Value>& values, const std::vector<Gradient>& gradients,
+              const std::string& gradient_name, Timings& timings) {
+  auto value_map = mesh.add_property_map<Vertex_index, Value>("v:ddt_value").first;
+  auto gradient_map = mesh.add_property_map<Vertex_index, Gradient>("v:ddt_gradient").first;
+  for (Vertex_index v : mesh.vertices()) {
+    value_map[v] = values[std::size_t(v)];
+    gradient_map[v] = gradients[std::size_t(v)];
+  }
+  typedef DDT::Clough_tocher_interpolant_3<Mesh, decltype(value_map), decltype(gradient_map)>
+      Interpolant;
+  const Interpolant interpolant(mesh, value_map, gradient_map);
+
+  Fitted fitted;
+  fitted.triangulation = "given";
+  fitted.gradients = gradient_name;
+  fitted.triangles = triangles.triangles;
+  fitted.value_columns = sites.mode == Mode::parametric ? std::vector<std::string>{"sx", "sy", "sz"}
+                                                        : std::vector<std::string>{"s"};
+  fitted.energy = [&] { return interpolant.thin_plate_energy(); };
+  fitted.evaluate = [&](const Point_3& q, double* s, double& squared_distance) {
+    const typename Interpolant::Location location = interpolant.locate(q);
+    squared_distance = location.squared_distance;
+    // planar data: a query off the triangulation (its closest point is elsewhere) is outside
+    if (sites.mode == Mode::planar && squared_distance != 0)
+      return false;
+    store(interpolant.value(location.face, location.point), s);
+    return true;
+  };
+  fitted.sample = [&](Mesh& out, std::size_t k) {
+    interpolant.sample(out, k);
+    if (sites.mode != Mode::planar)
+      return;
+    // planar data: the height field (x, y, s) instead of points of z = 0 carrying values
+    auto sampled = out.property_map<Vertex_index, double>("v:value").first;
+    for (Vertex_index v : out.vertices())
+      out.point(v) = Point_3(out.point(v).x(), out.point(v).y(), sampled[v]);
+    out.remove_property_map(sampled);
+  };
+  finish(o, sites, fitted, timings);
+}
+
+void fit_given_triangulation(const Fit_options& o, const Sites& sites) {
+  const Triangle_list triangles = read_triangles(o.triangles, sites.points.size());
+  Timings timings;
+  Stopwatch watch;
+  check_triangles(triangles, sites.origin, [&](const Triangle& t) {
+    return CGAL::collinear(sites.points[t[0]], sites.points[t[1]], sites.points[t[2]]);
+  });
+  Mesh mesh = build_mesh(sites.points, triangles);
+  if (sites.mode == Mode::planar)
+    check_planar_embedding(mesh, triangles);
+  timings.triangulation = watch.seconds();
+
+  if (sites.mode != Mode::parametric) {
+    fit_mesh(o, sites, mesh, triangles, sites.values, sites.gradients, "given", timings);
+    return;
+  }
+  // Vector-valued data: the coordinates themselves, with the tangent-plane projector rows as
+  // gradients, so that the spline reproduces the tangent planes given by the vertex normals.
+  watch = Stopwatch();
+  auto normals = mesh.add_property_map<Vertex_index, Vector_3>("v:ddt_normal").first;
+  CGAL::Polygon_mesh_processing::compute_vertex_normals(mesh, normals);
+  std::vector<std::array<double, 3>> coordinates;
+  std::vector<std::array<Vector_3, 3>> projectors;
+  for (Vertex_index v : mesh.vertices()) {
+    const Point_3& p = mesh.point(v);
+    const Vector_3& n = normals[v];
+    coordinates.push_back({{p.x(), p.y(), p.z()}});
+    projectors.push_back({{Vector_3(1, 0, 0) - n.x() * n, Vector_3(0, 1, 0) - n.y() * n,
+                           Vector_3(0, 0, 1) - n.z() * n}});
+  }
+  mesh.remove_property_map(normals);
+  timings.gradients = watch.seconds();
+  fit_mesh(o, sites, mesh, triangles, coordinates, projectors, "vertex-normal projectors", timings);
+}
+
+} // namespace
+
+int fit_command(const std::vector<std::string>& args) {
+  for (const std::string& arg : args)
+    if (arg == "--help" || arg == "-h") {
+      std::cout << fit_usage;
+      return 0;
+    }
+  const Fit_options o = parse_fit_options(args);
+  const Sites sites = read_sites(o);
+  if (sites.mode != Mode::planar && o.triangles.empty())
+    throw Input_error(o.input, sites.header_line,
+                      "surface data needs --triangles FILE (the header has a column z)");
+  if (sites.mode != Mode::planar && o.grid > 0)
+    throw Input_error(o.input, sites.header_line,
+                      "--grid needs planar data (x,y,...), but the header has a column z");
+  check_distinct_sites(sites);
+  if (o.triangles.empty())
+    fit_delaunay(o, sites);
+  else
+    fit_given_triangulation(o, sites);
+  return 0;
+}
+
+} // namespace ddt

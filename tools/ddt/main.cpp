@@ -1,0 +1,54 @@
+// The ddt program: dispatches to its subcommands and turns every error into a message and an exit
+// status (0 success, 2 bad usage or input, 1 internal error), never a crash.
+#include "errors.h"
+#include "fit.h"
+
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* const usage =
+    "usage: ddt <command> [options]\n"
+    "\n"
+    "Smooth (C1 Clough-Tocher) surfaces through scattered data, over Delaunay or user-given\n"
+    "triangulations, in the plane and on triangle meshes in R^3.\n"
+    "\n"
+    "commands:\n"
+    "  fit     fit the spline to data with given gradients; report its thin-plate energy,\n"
+    "          evaluate it on a grid or at query points, write the sampled surface\n"
+    "\n"
+    "Run 'ddt <command> --help' for the options of a command.\n"
+    "Exit status: 0 on success, 2 on bad usage or input, 1 on an internal error.\n";
+
+} // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty()) {
+      std::cerr << usage;
+      return 2;
+    }
+    const std::string& command = args[0];
+    if (command == "--help" || command == "-h" || command == "help") {
+      std::cout << usage;
+      return 0;
+    }
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (command == "fit")
+      return ddt::fit_command(rest);
+    throw ddt::Input_error("unknown command '" + command + "' (see ddt --help)");
+  } catch (const ddt::Input_error& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << '\n';
+    return 1;
+  } catch (...) {
+    std::cerr << "internal error: unknown exception\n";
+    return 1;
+  }
+}
