@@ -65,6 +65,10 @@ target_link_libraries(Data_dependent_triangulation INTERFACE CGAL::CGAL CGAL::Ei
 function(ddt_setup_target target)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${target} PRIVATE -Wall -Wextra)
+    if(DDT_SANITIZE)
+      # GCC 12 reports false maybe-uninitialized warnings inside Boost's optional under ASan.
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
   endif()
 endfunction()
 
