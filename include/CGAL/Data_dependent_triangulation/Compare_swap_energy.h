@@ -48,9 +48,10 @@ This is the generic stage of `Compare_swap_energy_2`; use the latter.
 \tparam K a model of `Kernel` whose `FT` is a field.
 */
 template <class K> struct Compare_swap_energy_2_impl {
-  typedef typename K::FT FT;
-  typedef typename K::Point_2 Point_2;
-  typedef typename K::Vector_2 Vector_2;
+  typedef typename K::FT FT; ///< the number type of the input
+  typedef typename K::Point_2 Point_2; ///< the input point type
+  typedef typename K::Vector_2 Vector_2; ///< the gradient type
+  /// `Comparison_result`, an `Uncertain` one on interval kernels
   typedef typename Same_uncertainty_nt<Comparison_result, FT>::type result_type;
 
   /// \pre none of the four triangles is degenerate (collinear).
@@ -91,9 +92,10 @@ without square roots or divisions by three squarings with sign bookkeeping (deri
 \tparam K a model of `Kernel` whose `FT` is a field.
 */
 template <class K> struct Compare_swap_energy_3_impl {
-  typedef typename K::FT FT;
-  typedef typename K::Point_3 Point_3;
-  typedef typename K::Vector_3 Vector_3;
+  typedef typename K::FT FT; ///< the number type of the input
+  typedef typename K::Point_3 Point_3; ///< the input point type
+  typedef typename K::Vector_3 Vector_3; ///< the gradient type
+  /// `Comparison_result`, an `Uncertain` one on interval kernels
   typedef typename Same_uncertainty_nt<Comparison_result, FT>::type result_type;
 
   /// \pre none of the four triangles is degenerate (collinear).
@@ -165,11 +167,11 @@ class Compare_swap_energy_2
   typedef internal::Filtered_swap_energy_predicate<K, Compare_swap_energy_2_impl> Base;
 
 public:
-  typedef K Kernel;
-  typedef typename K::FT FT;
-  typedef typename K::Point_2 Point_2;
-  typedef typename K::Vector_2 Vector_2;
-  typedef Comparison_result result_type;
+  typedef K Kernel; ///< the kernel of the input
+  typedef typename K::FT FT; ///< the number type of the input
+  typedef typename K::Point_2 Point_2; ///< the input point type
+  typedef typename K::Vector_2 Vector_2; ///< the gradient type
+  typedef Comparison_result result_type; ///< always certain: the exact stage decides ties
   /// Kernel of the interval stage (`Simple_cartesian<Interval_nt_advanced>`).
   typedef typename Base::Approximate_kernel Approximate_kernel;
   /// Kernel of the exact stage (`Simple_cartesian<Exact_rational>`).
@@ -247,11 +249,11 @@ class Compare_swap_energy_3
   typedef internal::Filtered_swap_energy_predicate<K, Compare_swap_energy_3_impl> Base;
 
 public:
-  typedef K Kernel;
-  typedef typename K::FT FT;
-  typedef typename K::Point_3 Point_3;
-  typedef typename K::Vector_3 Vector_3;
-  typedef Comparison_result result_type;
+  typedef K Kernel; ///< the kernel of the input
+  typedef typename K::FT FT; ///< the number type of the input
+  typedef typename K::Point_3 Point_3; ///< the input point type
+  typedef typename K::Vector_3 Vector_3; ///< the gradient type
+  typedef Comparison_result result_type; ///< always certain: the exact stage decides ties
   /// Kernel of the interval stage (`Simple_cartesian<Interval_nt_advanced>`).
   typedef typename Base::Approximate_kernel Approximate_kernel;
   /// Kernel of the exact stage (`Simple_cartesian<Exact_rational>`).

@@ -1,0 +1,134 @@
+// Copyright (c) 2026 The Data_dependent_triangulation authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// What the gradient estimators share: their status enum and their package named parameters.
+// CGAL 5.5's list of tags is closed, so a package tag is a free function here. It starts a
+// parameter chain that CGAL's own tags can follow (`number_of_neighbours(13).geom_traits(gt)`);
+// to combine two package tags, pass the rest of the chain as second argument
+// (`number_of_rings(2, tangent_plane_fit(Tangent_plane_fit::linear))`).
+
+#ifndef CGAL_DATA_DEPENDENT_TRIANGULATION_GRADIENT_ESTIMATION_H
+#define CGAL_DATA_DEPENDENT_TRIANGULATION_GRADIENT_ESTIMATION_H
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <cstddef>
+
+namespace CGAL {
+namespace Data_dependent_triangulation {
+
+/// \ingroup PkgDataDependentTriangulationRef
+/// Outcome of a gradient estimation. Every estimator writes a gradient for every vertex it is
+/// given, also when it reports a problem; the documentation of each estimator says which value it
+/// writes then. The order of the enumerators is the order of severity: an estimator that meets
+/// several problems reports the last one in this list.
+enum class Gradient_estimation_status {
+  /// Every gradient was estimated as documented.
+  ok,
+  /// At least one local fit stayed ill-conditioned with all the neighbours it may use and was
+  /// stabilised by damping its second-order terms (towards a linear fit); the gradients are well
+  /// defined but of lower order of accuracy there.
+  stabilized,
+  /// The iteration stopped at its maximum number of iterations before reaching its tolerance; the
+  /// gradients are the last iterate.
+  not_converged,
+  /// Too few data (fewer than three vertices, a triangulation of dimension below 2, a vertex with
+  /// too few neighbours); the affected gradients are written as documented (zero or a fallback).
+  too_few_neighbours,
+  /// The neighbourhood of at least one vertex does not determine a gradient (e.g. all its
+  /// neighbours collinear with it); its gradient is the minimum-norm least-squares solution (the
+  /// component across the line is zero).
+  degenerate_neighbourhood,
+  /// The global linear system could not be factorised (not positive definite numerically); the
+  /// gradients are zero.
+  singular_system
+};
+
+/// \ingroup PkgDataDependentTriangulationRef
+/// A human-readable message for `status`.
+inline const char* to_string(Gradient_estimation_status status) {
+  switch (status) {
+  case Gradient_estimation_status::ok:
+    return "ok";
+  case Gradient_estimation_status::stabilized:
+    return "some local fits were ill-conditioned and were stabilised";
+  case Gradient_estimation_status::not_converged:
+    return "the iteration did not reach its tolerance within the maximum number of iterations";
+  case Gradient_estimation_status::too_few_neighbours:
+    return "too few data points to estimate gradients";
+  case Gradient_estimation_status::degenerate_neighbourhood:
+    return "degenerate neighbourhood (e.g. collinear neighbours): a gradient is not determined";
+  case Gradient_estimation_status::singular_system:
+    return "the linear system for the gradients is singular";
+  }
+  return "unknown gradient estimation status"; // not reached: every enumerator is handled above
+}
+
+/// \ingroup PkgDataDependentTriangulationRef
+/// The model fitted by `estimate_gradients_tangent_plane()`.
+enum class Tangent_plane_fit {
+  /// f(q) - f(p) ~ g . (q - p) with an ambient g in R^3 (3 unknowns), then projected to the
+  /// tangent plane; exact for the restriction of every linear function of R^3.
+  linear,
+  /// f(q) - f(p) ~ linear + quadratic terms in the tangent-plane coordinates of q - p
+  /// (5 unknowns): second order for smooth data on a smooth surface.
+  quadratic
+};
+
+namespace internal_np {
+struct number_of_neighbours_t {};
+struct convergence_tolerance_t {};
+struct number_of_rings_t {};
+struct tangent_plane_fit_t {};
+} // namespace internal_np
+
+namespace parameters {
+
+#define CGAL_DDT_GRADIENT_PARAMETER(NAME, TYPE)                                                   \
+  inline CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t> NAME(TYPE v) {              \
+    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t>(v);                       \
+  }                                                                                               \
+  template <class T, class Tag, class Base>                                                       \
+  CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t,                                    \
+                                  CGAL::Named_function_parameters<T, Tag, Base>>                  \
+  NAME(TYPE v, const CGAL::Named_function_parameters<T, Tag, Base>& rest) {                       \
+    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t,                           \
+                                           CGAL::Named_function_parameters<T, Tag, Base>>(v,      \
+                                                                                          rest);  \
+  }
+
+/// \ingroup PkgDataDependentTriangulationRef
+/// Named parameter of `estimate_gradients_local_fit()`: the number NQ of nearest neighbours in
+/// the least-squares fit (Renka's recommended value 13; at least 5).
+/// `number_of_neighbours(k, rest)` prepends it to the parameter chain `rest`.
+CGAL_DDT_GRADIENT_PARAMETER(number_of_neighbours, std::size_t)
+/// \ingroup PkgDataDependentTriangulationRef
+/// Named parameter of `estimate_gradients_minimum_curvature()`: the iteration stops when no
+/// gradient component changes by more than this times max(1, |new component|) (default 1e-6, as
+/// SciPy).
+CGAL_DDT_GRADIENT_PARAMETER(convergence_tolerance, double)
+/// \ingroup PkgDataDependentTriangulationRef
+/// Named parameter of `estimate_gradients_tangent_plane()`: the neighbourhood of a vertex is its
+/// k-ring (default 2).
+CGAL_DDT_GRADIENT_PARAMETER(number_of_rings, std::size_t)
+/// \ingroup PkgDataDependentTriangulationRef
+/// Named parameter of `estimate_gradients_tangent_plane()`: the fitted model (default
+/// `Tangent_plane_fit::quadratic`).
+CGAL_DDT_GRADIENT_PARAMETER(tangent_plane_fit, Tangent_plane_fit)
+
+#undef CGAL_DDT_GRADIENT_PARAMETER
+
+} // namespace parameters
+
+namespace internal {
+/// The more severe of two statuses (the later enumerator).
+inline Gradient_estimation_status worse(Gradient_estimation_status a,
+                                        Gradient_estimation_status b) {
+  return static_cast<int>(a) < static_cast<int>(b) ? b : a;
+}
+} // namespace internal
+
+} // namespace Data_dependent_triangulation
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,206 @@
+// Copyright (c) 2026 The Data_dependent_triangulation authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_DATA_DEPENDENT_TRIANGULATION_ESTIMATE_GRADIENTS_GLOBAL_ENERGY_H
+#define CGAL_DATA_DEPENDENT_TRIANGULATION_ESTIMATE_GRADIENTS_GLOBAL_ENERGY_H
+
+#include <CGAL/Clough_tocher_spline_traits_2.h>
+#include <CGAL/Data_dependent_triangulation/Gradient_estimation.h>
+#include <CGAL/Data_dependent_triangulation/internal/Gradient_estimation_helpers.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Data_dependent_triangulation {
+namespace internal {
+
+/// The thin-plate energy of one reduced Clough-Tocher element with zero vertex values, as a
+/// quadratic form in the gradients g = (g0x, g0y, g1x, g1y, g2x, g2y): E = g^T Q g. The
+/// coefficients are linear in the data and the energy is a quadratic form in the coefficients, so
+/// E is exactly a quadratic form; Q is recovered by polarisation from energies of the element
+/// evaluated in double:
+///   Q_ii = E(e_i),  Q_ij = [E(e_i + e_j) - E(e_i - e_j)] / 4,
+/// with the unit vectors scaled by 1 / L (L the longest edge), so that every probe is a spline of
+/// unit size. The triangle is translated to p0 = 0 first (the energy is invariant).
+///
+/// General values reduce to this case: the element reproduces linear functions and the energy
+/// ignores them, so E(f, g) = (g - a)^T Q (g - a) with a the gradient of the linear interpolant of
+/// f, repeated at the three vertices (`linear_interpolant_gradient()`). Writing the energy this way
+/// keeps the null space of linear functions exact, whatever the rounding of Q: linear data give
+/// g = a exactly even on slivers whose Q entries reach 1e17.
+inline Eigen::Matrix<double, 6, 6>
+clough_tocher_energy_form(const std::array<std::array<double, 2>, 3>& p) {
+  typedef CGAL::Simple_cartesian<double> DK;
+  typedef DK::Point_2 Point;
+  typedef DK::Vector_2 Vector;
+  const Clough_tocher_spline_traits_2<DK> traits;
+  const auto construct = traits.construct_bezier_coefficients_object();
+  const auto energy = traits.compute_thin_plate_energy_object();
+  const Point q0(0, 0), q1(p[1][0] - p[0][0], p[1][1] - p[0][1]),
+      q2(p[2][0] - p[0][0], p[2][1] - p[0][1]);
+  const double length = std::sqrt(std::max({q1.x() * q1.x() + q1.y() * q1.y(),
+                                            q2.x() * q2.x() + q2.y() * q2.y(),
+                                            (q2.x() - q1.x()) * (q2.x() - q1.x()) +
+                                                (q2.y() - q1.y()) * (q2.y() - q1.y())}));
+  const double scale = 1.0 / length;
+  auto e = [&](const std::array<double, 6>& g) {
+    return energy(q0, q1, q2,
+                  construct(q0, q1, q2, 0.0, 0.0, 0.0, Vector(g[0], g[1]), Vector(g[2], g[3]),
+                            Vector(g[4], g[5])));
+  };
+  Eigen::Matrix<double, 6, 6> form;
+  std::array<double, 6> x;
+  for (int i = 0; i < 6; ++i) {
+    x.fill(0.0);
+    x[i] = scale;
+    form(i, i) = e(x);
+    for (int j = i + 1; j < 6; ++j) {
+      x[j] = scale;
+      const double plus = e(x);
+      x[j] = -scale;
+      const double minus = e(x);
+      x[j] = 0.0;
+      form(i, j) = form(j, i) = (plus - minus) / 4.0;
+    }
+  }
+  return form / (scale * scale);
+}
+
+/// The gradient of the linear interpolant of the values f at the triangle p.
+inline std::array<double, 2> linear_interpolant_gradient(
+    const std::array<std::array<double, 2>, 3>& p, const std::array<double, 3>& f) {
+  const double ux = p[1][0] - p[0][0], uy = p[1][1] - p[0][1];
+  const double vx = p[2][0] - p[0][0], vy = p[2][1] - p[0][1];
+  const double det = ux * vy - uy * vx;
+  const double df1 = f[1] - f[0], df2 = f[2] - f[0];
+  return {{(df1 * vy - df2 * uy) / det, (df2 * ux - df1 * vx) / det}};
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgDataDependentTriangulationRef
+
+Estimates the vertex gradients of a planar triangulation that minimise the total thin-plate energy
+of the reduced Clough-Tocher spline (`Clough_tocher_interpolant_2`) for the given values, the
+`min_E` estimate of matplotlib's `CubicTriInterpolator` (there with its own HCT element and
+energy). The energy is a quadratic form in the 2n gradient components,
+summed over faces as E_f = (g_f - a_f)^T Q_f (g_f - a_f), with a_f the gradient of the face's
+linear interpolant and Q_f a 6x6 form obtained by polarisation of the element's exact energy
+(`internal::clough_tocher_energy_form()`); the minimiser solves the sparse symmetric positive
+definite system (sum Q_f) g = sum Q_f a_f, factorised by `Eigen::SimplicialLDLT` (a
+direct solver with AMD ordering: no iteration that can stall, unlike matplotlib's PCG at 10^4 to
+10^5 points).
+
+The matrix sum Q_f is positive definite for a triangulation of dimension 2: zero energy with zero values means a
+C1 piecewise-linear, hence linear, function vanishing at three non-collinear points. Hence linear
+data are reproduced exactly (zero energy; tested to round-off). Quadratic data are in general
+*not* reproduced: the minimiser satisfies natural boundary conditions and differs from the
+quadratic's gradients near the boundary (its energy is lower; tested).
+
+Computed in double precision; deterministic (vertices numbered in iteration order, faces visited
+in iteration order, a deterministic ordering and factorisation).
+
+\tparam Triangulation a `CGAL::Triangulation_2` (points `Point_2`, or `Point_3` with projection
+        traits)
+\tparam ValueMap a `ReadablePropertyMap` from `Vertex_handle` to a number type
+\tparam GradientMap a `WritablePropertyMap` from `Vertex_handle` to `K::Vector_2`
+\param tr the triangulation
+\param values the data values
+\param gradients receives one gradient per finite vertex
+\param np no named parameter yet
+
+\return `ok`; `too_few_neighbours` when the triangulation's dimension is below 2 (zero gradients
+        are written); `singular_system` when the factorisation fails or a pivot is not
+        positive (the system is then not numerically positive definite), or a face is
+        degenerate once rounded to double (zero gradients are written).
+
+Complexity: O(n) assembly (36 element energies per face), then a sparse Cholesky factorisation
+(about O(n^1.5) for planar meshes).
+*/
+template <class Triangulation, class ValueMap, class GradientMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Gradient_estimation_status
+estimate_gradients_global_energy(const Triangulation& tr, const ValueMap& values,
+                                 GradientMap gradients,
+                                 const NamedParameters& np = CGAL::parameters::default_values()) {
+  CGAL_USE(np);
+  const internal::Indexed_vertices<Triangulation> data(tr, values);
+  const std::size_t n = data.size();
+  auto write_zero = [&]() {
+    for (auto v : data.vertices) internal::put_gradient_2(gradients, v, 0.0, 0.0);
+  };
+  if (tr.dimension() < 2 || n < 3) {
+    write_zero();
+    return Gradient_estimation_status::too_few_neighbours;
+  }
+
+  typedef Eigen::Triplet<double> Triplet;
+  std::vector<Triplet> triplets;
+  triplets.reserve(36 * std::size_t(tr.number_of_faces()));
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(2 * n));
+  for (auto f : tr.finite_face_handles()) {
+    std::array<std::size_t, 3> id;
+    std::array<std::array<double, 2>, 3> p;
+    for (int i = 0; i < 3; ++i) {
+      id[i] = data.index.at(f->vertex(i));
+      p[i] = data.points[id[i]];
+    }
+    // A face that is degenerate once rounded to double has no element (and no energy form).
+    if ((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]) ==
+        0.0) {
+      write_zero();
+      return Gradient_estimation_status::singular_system;
+    }
+    const Eigen::Matrix<double, 6, 6> form = internal::clough_tocher_energy_form(p);
+    const std::array<double, 2> a = internal::linear_interpolant_gradient(
+        p, {{data.values[id[0]], data.values[id[1]], data.values[id[2]]}});
+    for (int r = 0; r < 6; ++r) {
+      const Eigen::Index row = Eigen::Index(2 * id[r / 2] + r % 2);
+      for (int c = 0; c < 6; ++c) {
+        triplets.emplace_back(row, Eigen::Index(2 * id[c / 2] + c % 2), form(r, c));
+        rhs(row) += form(r, c) * a[c % 2];
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> system(Eigen::Index(2 * n), Eigen::Index(2 * n));
+  system.setFromTriplets(triplets.begin(), triplets.end());
+
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+  if (solver.info() != Eigen::Success) {
+    write_zero();
+    return Gradient_estimation_status::singular_system;
+  }
+  const Eigen::VectorXd d = solver.vectorD();
+  const double dmax = d.maxCoeff();
+  // Only the sign: the pivots legitimately span many orders of magnitude (a hull sliver of
+  // 1e-17 relative area has gradient energies of 1e17), and LDL^T of an SPD matrix is stable.
+  if (!(d.minCoeff() > 0) || !std::isfinite(dmax)) {
+    write_zero();
+    return Gradient_estimation_status::singular_system;
+  }
+  Eigen::VectorXd g = solver.solve(rhs);
+  g += solver.solve(rhs - system * g); // one step of iterative refinement
+  if (solver.info() != Eigen::Success || !g.allFinite()) {
+    write_zero();
+    return Gradient_estimation_status::singular_system;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    internal::put_gradient_2(gradients, data.vertices[i], g(Eigen::Index(2 * i)),
+                             g(Eigen::Index(2 * i + 1)));
+  return Gradient_estimation_status::ok;
+}
+
+} // namespace Data_dependent_triangulation
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,140 @@
+// Copyright (c) 2026 The Data_dependent_triangulation authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_DATA_DEPENDENT_TRIANGULATION_ESTIMATE_GRADIENTS_MINIMUM_CURVATURE_H
+#define CGAL_DATA_DEPENDENT_TRIANGULATION_ESTIMATE_GRADIENTS_MINIMUM_CURVATURE_H
+
+#include <CGAL/Data_dependent_triangulation/Gradient_estimation.h>
+#include <CGAL/Data_dependent_triangulation/internal/Gradient_estimation_helpers.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Data_dependent_triangulation {
+
+/*!
+\ingroup PkgDataDependentTriangulationRef
+
+Estimates the vertex gradients of a planar triangulation by Nielson's global minimum-curvature
+criterion as in Renka's GRADG (ACM TOMS Algorithm 624; G. M. Nielson, *A method for interpolating
+scattered data based upon a minimum norm network*, Math. Comp. 40 (1983)), the estimate SciPy's
+`CloughTocher2DInterpolator` uses (`estimate_gradients_2d_global`): along every triangulation edge
+(p_i, p_j) of length L, the cubic Hermite interpolant h of the values and of the directional
+derivatives g_i . e / L, g_j . e / L; the gradients minimise the sum over edges of the integral of
+h''^2. The minimisation is SciPy's block Gauss-Seidel iteration: starting from zero gradients,
+each vertex in turn gets the gradient that minimises the functional with its neighbours' current
+gradients (a 2x2 system, with the sums of 4 e e^T / L^3), until no component changes by more than
+`tolerance * max(1, |new component|)` in a sweep.
+
+The functional is strictly convex for a triangulation of dimension 2, so the iteration converges
+to its unique minimiser; every linear function is that minimiser for its own data (zero
+curvature), so linear data are reproduced exactly (tested).
+
+Deterministic: vertices are swept in iteration order, each vertex's neighbours are summed in that
+order. Computed in double precision.
+
+\tparam Triangulation a `CGAL::Triangulation_2` (points `Point_2`, or `Point_3` with projection
+        traits)
+\tparam ValueMap a `ReadablePropertyMap` from `Vertex_handle` to a number type
+\tparam GradientMap a `WritablePropertyMap` from `Vertex_handle` to `K::Vector_2`
+\param tr the triangulation
+\param values the data values
+\param gradients receives one gradient per finite vertex
+\param np optional named parameters:
+  - `number_of_iterations` (CGAL's tag, `CGAL::parameters::number_of_iterations()`): the maximum
+    number of sweeps, default 400 (SciPy's `maxiter`);
+  - `convergence_tolerance` (`Data_dependent_triangulation::parameters::convergence_tolerance()`):
+    default 1e-6 (SciPy's `tol`).
+
+\return `ok` when converged; `not_converged` when the sweeps are exhausted (the last iterate is
+        written); `too_few_neighbours` when the triangulation's dimension is below 2 (zero
+        gradients are written).
+
+Complexity: O(n) per sweep; the number of sweeps grows with the mesh size (Gauss-Seidel).
+*/
+template <class Triangulation, class ValueMap, class GradientMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Gradient_estimation_status
+estimate_gradients_minimum_curvature(const Triangulation& tr, const ValueMap& values,
+                                     GradientMap gradients,
+                                     const NamedParameters& np = CGAL::parameters::default_values()) {
+  const std::size_t max_iterations = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, CGAL::internal_np::number_of_iterations),
+      std::size_t(400));
+  const double tolerance = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, internal_np::convergence_tolerance_t()), 1e-6);
+
+  const internal::Indexed_vertices<Triangulation> data(tr, values);
+  const std::size_t n = data.size();
+  std::vector<double> y(2 * n, 0.0);
+  auto write = [&]() {
+    for (std::size_t i = 0; i < n; ++i)
+      internal::put_gradient_2(gradients, data.vertices[i], y[2 * i], y[2 * i + 1]);
+  };
+  if (tr.dimension() < 2 || n < 3) {
+    write();
+    return Gradient_estimation_status::too_few_neighbours;
+  }
+  // Finite neighbours of each vertex, by index.
+  std::vector<std::vector<std::size_t>> neighbours(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto vc = tr.incident_vertices(data.vertices[i]), done = vc;
+    do {
+      if (!tr.is_infinite(vc)) neighbours[i].push_back(data.index.at(vc));
+    } while (++vc != done);
+    std::sort(neighbours[i].begin(), neighbours[i].end());
+  }
+  // The matrix of each vertex's 2x2 system does not change between sweeps.
+  std::vector<std::array<double, 3>> q(n, {{0, 0, 0}});
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j : neighbours[i]) {
+      const double ex = data.points[j][0] - data.points[i][0];
+      const double ey = data.points[j][1] - data.points[i][1];
+      const double l = std::sqrt(ex * ex + ey * ey), l3 = l * l * l;
+      q[i][0] += 4 * ex * ex / l3;
+      q[i][1] += 4 * ex * ey / l3;
+      q[i][2] += 4 * ey * ey / l3;
+    }
+  for (std::size_t iteration = 0; iteration < max_iterations; ++iteration) {
+    double error = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      double s0 = 0, s1 = 0;
+      for (std::size_t j : neighbours[i]) {
+        const double ex = data.points[j][0] - data.points[i][0];
+        const double ey = data.points[j][1] - data.points[i][1];
+        const double l = std::sqrt(ex * ex + ey * ey), l3 = l * l * l;
+        // d/dg_i of the edge's integral of h''^2 = 0 gives
+        // sum 4 e e^T / L^3 g_i = sum (6 (f_j - f_i) - 2 e . g_j) e / L^3.
+        const double t = (6 * (data.values[j] - data.values[i]) -
+                          2 * (ex * y[2 * j] + ey * y[2 * j + 1])) / l3;
+        s0 += t * ex;
+        s1 += t * ey;
+      }
+      const double det = q[i][0] * q[i][2] - q[i][1] * q[i][1];
+      const double r0 = (q[i][2] * s0 - q[i][1] * s1) / det;
+      const double r1 = (-q[i][1] * s0 + q[i][0] * s1) / det;
+      const double change = std::max(std::abs(y[2 * i] - r0), std::abs(y[2 * i + 1] - r1)) /
+                            std::max(1.0, std::max(std::abs(r0), std::abs(r1)));
+      error = std::max(error, change);
+      y[2 * i] = r0;
+      y[2 * i + 1] = r1;
+    }
+    if (error < tolerance) {
+      write();
+      return Gradient_estimation_status::ok;
+    }
+  }
+  write();
+  return Gradient_estimation_status::not_converged;
+}
+
+} // namespace Data_dependent_triangulation
+} // namespace CGAL
+
+#endif
