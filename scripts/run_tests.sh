@@ -21,6 +21,7 @@ if ((sanitize)); then
   # Debug keeps CGAL's preconditions and assertions on (Release tests run without them); -O1 -g1
   # because CGAL-heavy test files take several times longer to compile at -O2 -g under ASan.
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" -DDDT_SANITIZE=ON \
+    -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE \
     -DDDT_BUILD_TESTS=ON -DDDT_BUILD_TOOLS=ON -DDDT_BUILD_EXAMPLES=OFF -DDDT_BUILD_BENCHMARKS=OFF
   export ASAN_OPTIONS=detect_leaks=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

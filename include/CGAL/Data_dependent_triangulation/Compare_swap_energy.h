@@ -148,10 +148,9 @@ Statistics: the object counts its calls and the calls decided by the exact stage
 constructed with a shared `Compare_swap_energy_statistics`. Counting is deterministic and costs
 at most two increments per call. The object is not thread-safe (the counters are not atomic).
 
-Complexity: constant. Indicatively (one core, -O2): the interval stage takes about 3 us, three
-times a plain double comparison of the energies, and decided all of 10^5 random quadrilaterals;
-the exact stage takes 0.3 ms (small dyadic input, e.g. ties on a grid) to 2 ms (full-precision
-doubles).
+Complexity: constant. `benchmark/bench_compare_swap_energy` measures it against a plain double
+comparison of the same energies: on random quadrilaterals the filter decides every call, at about
+1.3 times the cost of the plain comparison; an exact tie costs about 140 plain comparisons.
 
 \tparam K a model of `Kernel` (e.g. `Simple_cartesian<double>`, Epick, Epeck) whose number type
 converts to `Interval_nt` and to `Exact_rational`.
