@@ -234,6 +234,8 @@ TEST_F(DdtCli, HelpAndUsage) {
   EXPECT_EQ(run.status, 0);
   EXPECT_NE(run.out.find("--triangles"), std::string::npos);
   EXPECT_NE(run.out.find("I - n n^T"), std::string::npos); // the parametric mode is documented
+  for (const char* mode : {"local", "global-energy", "global-curvature", "tangent-plane"})
+    EXPECT_NE(run.out.find(mode), std::string::npos) << mode; // the gradient estimators too
   EXPECT_EQ(ddt({}).status, 2);
   run = ddt({"frobnicate"});
   EXPECT_EQ(run.status, 2);
@@ -335,13 +337,13 @@ double quadratic(double x, double y) {
   return 0.3 + 1.1 * x - 0.7 * y + 0.9 * x * x - 1.3 * x * y + 0.6 * y * y;
 }
 
-void expect_quadratic_on_grid(const Csv& grid, bool nan_outside) {
+void expect_quadratic_on_grid(const Csv& grid, bool nan_outside, double tolerance = 1e-10) {
   std::size_t inside = 0, outside = 0;
   for (const auto& row : grid.rows) {
     const double x = row[0], y = row[1], s = row[2];
     if (inside_diamond(x, y, 1e-9)) {
       ++inside;
-      EXPECT_NEAR(s, quadratic(x, y), 1e-10) << "at " << x << ", " << y;
+      EXPECT_NEAR(s, quadratic(x, y), tolerance) << "at " << x << ", " << y;
     } else if (!inside_diamond(x, y, -1e-9)) {
       ++outside;
       if (nan_outside)
@@ -405,6 +407,105 @@ TEST_F(DdtCli, QuadraticIsReproducedInsideAndNanOutside) {
   EXPECT_EQ(report(path("r_linear.json")).get<int>("outside_queries"), 0);
 }
 
+/// Writes `input` without its gradient columns (x,y,f), or as data on the plane z = 0 (x,y,z,f).
+void write_without_gradients(const std::string& input, const std::string& output, bool surface) {
+  const Csv csv = read_csv(input);
+  std::ofstream out(output);
+  out.precision(17);
+  out << (surface ? "x,y,z,f\n" : "x,y,f\n");
+  for (const auto& r : csv.rows)
+    out << r[csv.column("x")] << ',' << r[csv.column("y")] << (surface ? ",0," : ",")
+        << r[csv.column("f")] << '\n';
+}
+
+TEST_F(DdtCli, LocalGradientsReproduceTheQuadratic) {
+  const std::string input = data("quadratic_diamond.csv");
+  write_without_gradients(input, path("xyf.csv"), false);
+  // without gradient columns the default (given) is an error that names the estimators
+  Ddt_result run = ddt({"fit", "--input", path("xyf.csv")});
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("--gradients local"), std::string::npos) << run.err;
+
+  // Renka's local quadratic fits reproduce quadratics, hence the spline reproduces the data's
+  run =
+      ddt({"fit", "--input", path("xyf.csv"), "--gradients", "local", "--grid", "41", "--grid-out",
+           path("grid.csv"), "--triangles-out", path("dt.txt"), "--report", path("r.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  expect_quadratic_on_grid(read_csv(path("grid.csv")), true, 1e-9);
+  const auto r = report(path("r.json"));
+  EXPECT_EQ(r.get<std::string>("gradients"), "local");
+  EXPECT_EQ(r.get<std::string>("gradient_status"), "ok");
+  EXPECT_GE(r.get<double>("seconds.gradients"), 0);
+  expect_relative(r.get<double>("energy"), (1.8 * 1.8 + 2 * 1.3 * 1.3 + 1.2 * 1.2) * 0.5, 1e-9);
+
+  // with gradient columns present the estimator wins, and the report says so
+  run = ddt({"fit", "--input", input, "--gradients", "local", "--report", path("r_cols.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto with_columns = report(path("r_cols.json"));
+  EXPECT_EQ(with_columns.get<std::string>("gradients"), "local");
+  expect_relative(with_columns.get<double>("energy"), r.get<double>("energy"), 1e-12);
+  // given gradients: no estimation status
+  run = ddt({"fit", "--input", input, "--report", path("r_given.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(report(path("r_given.json")).get<std::string>("gradient_status"), "null");
+
+  // a given triangulation: local fits use nearest neighbours, not the triangles
+  run =
+      ddt({"fit", "--input", path("xyf.csv"), "--triangles", path("dt.txt"), "--gradients", "local",
+           "--grid", "41", "--grid-out", path("grid_given.csv"), "--report", path("r_tri.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  expect_quadratic_on_grid(read_csv(path("grid_given.csv")), true, 1e-9);
+  EXPECT_EQ(report(path("r_tri.json")).get<std::string>("gradients"), "local");
+  // the global estimators need a Triangulation_2: the Delaunay triangulation only
+  for (const char* mode : {"global-energy", "global-curvature"}) {
+    SCOPED_TRACE(mode);
+    run = ddt(
+        {"fit", "--input", path("xyf.csv"), "--triangles", path("dt.txt"), "--gradients", mode});
+    EXPECT_EQ(run.status, 2) << run.err;
+    EXPECT_NE(run.err.find("needs the Delaunay triangulation (no --triangles)"), std::string::npos)
+        << run.err;
+  }
+
+  // data on the plane z = 0 without gradients: tangent-plane fits (quadratic in the plane)
+  write_without_gradients(input, path("xyzf.csv"), true);
+  run = ddt({"fit", "--input", path("xyzf.csv"), "--triangles", path("dt.txt")});
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("--gradients tangent-plane"), std::string::npos) << run.err;
+  run = ddt({"fit", "--input", path("xyzf.csv"), "--triangles", path("dt.txt"), "--gradients",
+             "tangent-plane", "--report", path("r_surface.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto surface = report(path("r_surface.json"));
+  EXPECT_EQ(surface.get<std::string>("mode"), "surface");
+  EXPECT_EQ(surface.get<std::string>("gradients"), "tangent-plane");
+  const std::string status = surface.get<std::string>("gradient_status");
+  EXPECT_TRUE(status == "ok" || status == "stabilized") << status;
+  expect_relative(surface.get<double>("energy"), r.get<double>("energy"), 1e-8);
+}
+
+TEST_F(DdtCli, GlobalEnergyGradientsDoNotRaiseTheEnergy) {
+  const std::string input = data("quadratic_diamond.csv");
+  Ddt_result run = ddt({"fit", "--input", input, "--report", path("given.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  run = ddt(
+      {"fit", "--input", input, "--gradients", "global-energy", "--report", path("energy.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto given = report(path("given.json")), minimum = report(path("energy.json"));
+  EXPECT_EQ(minimum.get<std::string>("gradients"), "global-energy");
+  EXPECT_EQ(minimum.get<std::string>("gradient_status"), "ok");
+  // the minimiser over all gradients: at most the energy of the exact gradients
+  EXPECT_LE(minimum.get<double>("energy"), given.get<double>("energy") * (1 + 1e-12));
+  EXPECT_GT(minimum.get<double>("energy"), 0);
+
+  run = ddt({"fit", "--input", input, "--gradients", "global-curvature", "--report",
+             path("curvature.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto curvature = report(path("curvature.json"));
+  EXPECT_EQ(curvature.get<std::string>("gradients"), "global-curvature");
+  EXPECT_EQ(curvature.get<std::string>("gradient_status"), "ok");
+  EXPECT_GE(curvature.get<double>("energy"), minimum.get<double>("energy") * (1 - 1e-12));
+}
+
 TEST_F(DdtCli, QueriesOnPlanarData) {
   write_text(path("q.csv"), "y,x\n0.5,0.5\n0.25,0.5\n0.01,0.01\n");
   const Ddt_result run =
@@ -443,7 +544,7 @@ const Bad_case bad_cases[] = {
      "expected 5"},
     {"missing header", "0,0,1,0,0\n1,0,1,0,0\n0,1,1,0,0\n", nullptr, "bad.csv:1", "header"},
     {"unknown column", "x,y,f,fx,fy,w\n0,0,1,0,0,0\n", nullptr, "bad.csv:1", "'w'"},
-    {"no gradients", "x,y,f\n0,0,1\n1,0,1\n0,1,1\n", nullptr, "bad.csv:1", "ddt optimize"},
+    {"no gradients", "x,y,f\n0,0,1\n1,0,1\n0,1,1\n", nullptr, "bad.csv:1", "--gradients"},
     {"too few sites", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0,0\n", nullptr, "bad.csv:3",
      "at least 3 sites"},
     {"collinear", "x,y,f,fx,fy\n0,0,1,0,0\n1,1,1,0,0\n3,3,1,0,0\n", nullptr, "bad.csv:2",
@@ -517,7 +618,12 @@ TEST_F(DdtCli, BadUsageGivesExitStatus2) {
       {{"fit", "--input", ok, "--extrapolation", "linear", "--triangles", path("tri.txt")},
        "linear extrapolation needs the Delaunay triangulation"},
       {{"fit", "--input", ok, "--extrapolation", "cubic"}, "cubic"},
-      {{"fit", "--input", ok, "--gradients", "estimated"}, "ddt optimize"},
+      {{"fit", "--input", ok, "--gradients", "estimated"},
+       "unknown value 'estimated' for --gradients: expected given, local"},
+      {{"fit", "--input", ok, "--gradients", "tangent-plane"}, "for data on a surface"},
+      {{"fit", "--input", data("sharma_sha_plate_xyz.csv"), "--triangles",
+        data("sharma_sha_plate_triangles.txt"), "--gradients", "local"},
+       "does not apply to x,y,z data"},
       {{"fit", "--input", ok, "--grid", "ten", "--grid-out", path("g.csv")}, "--grid"},
       {{"fit", "--input", ok, "--grid", "10"}, "--grid-out"},
       {{"fit", "--input", ok, "--mesh-out", path("m.stl")}, ".off or .ply"},

@@ -1,6 +1,6 @@
-// `ddt fit`: reads sites with values and gradients, builds the Clough-Tocher spline over the
-// Delaunay triangulation (planar data) or over a given triangulation (planar data or data on a
-// surface in R^3), and writes its energy, evaluations and sampled surface.
+// `ddt fit`: reads sites with values and gradients (given or estimated), builds the Clough-Tocher
+// spline over the Delaunay triangulation (planar data) or over a given triangulation (planar data
+// or data on a surface in R^3), and writes its energy, evaluations and sampled surface.
 #include "fit.h"
 
 #include "csv.h"
@@ -18,6 +18,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/estimate_vertex_gradients.h>
 
 #include <algorithm>
 #include <array>
@@ -55,7 +56,7 @@ const char* const fit_usage =
     "usage: ddt fit --input FILE.csv [options]\n"
     "\n"
     "Fits the C1 Clough-Tocher spline (cubic on the three micro-triangles of every triangle) to\n"
-    "values and gradients at the sites and reports its thin-plate energy.\n"
+    "values and gradients at the sites (given or estimated) and reports its thin-plate energy.\n"
     "\n"
     "Input (--input FILE.csv): a header naming the columns (any order), then one site a line;\n"
     "blank lines and lines starting with '#' are skipped. The columns choose the mode:\n"
@@ -70,8 +71,9 @@ const char* const fit_usage =
     "                      is row c of the tangent-plane projector I - n n^T, n the unit vertex\n"
     "                      normal (CGAL::Polygon_mesh_processing::compute_vertex_normals); the\n"
     "                      energy is the sum of the three coordinates' energies.\n"
-    "  Without fx,fy(,fz) (x,y,f or x,y,z,f) the gradients are missing: estimators come with\n"
-    "  'ddt optimize'. Exact duplicate sites are an error (never merged).\n"
+    "  Without fx,fy(,fz) (x,y,f or x,y,z,f) the gradients must be estimated (--gradients\n"
+    "  local, global-energy, global-curvature or tangent-plane). Exact duplicate sites are an\n"
+    "  error (never merged).\n"
     "\n"
     "Options:\n"
     "  --input FILE.csv        the data (required)\n"
@@ -79,9 +81,21 @@ const char* const fit_usage =
     "                          three 0-based row indices of the input (commas or spaces); it\n"
     "                          must be a manifold, consistently oriented mesh of non-degenerate\n"
     "                          triangles using every row (planar: not folded or overlapping)\n"
-    "  --gradients given       the vertex gradients are the input's columns (the only choice so\n"
-    "                          far, and the default; not for x,y,z data, whose gradients come\n"
-    "                          from the vertex normals)\n"
+    "  --gradients MODE        the vertex gradients (not for x,y,z data, whose gradients come\n"
+    "                          from the vertex normals):\n"
+    "                            given (default): the input's columns fx,fy(,fz)\n"
+    "                            local: Renka's local weighted quadratic fits to the 13 nearest\n"
+    "                              sites (planar data; reproduces quadratics; with --triangles\n"
+    "                              too, since it uses nearest neighbours, not the triangles)\n"
+    "                            global-energy: minimum total thin-plate energy of the spline\n"
+    "                              over the Delaunay triangulation (planar data, no --triangles)\n"
+    "                            global-curvature: minimum curvature along the Delaunay edges\n"
+    "                              (Nielson / Renka, as SciPy; planar data, no --triangles)\n"
+    "                            tangent-plane: quadratic fits in the tangent plane of the\n"
+    "                              mesh's 2-rings (x,y,z,f data)\n"
+    "                          An estimator makes the gradient columns optional and ignores them\n"
+    "                          if present; the report gives 'gradient_status' (a status other\n"
+    "                          than ok or stabilized is also a warning on standard error)\n"
     "  --extrapolation MODE    none (default): 'nan' outside the triangulation; linear: the\n"
     "                          linear Taylor polynomial at the nearest boundary point (planar\n"
     "                          Delaunay only)\n"
@@ -108,6 +122,43 @@ const char* const fit_usage =
 
 enum class Mode { planar, surface, parametric };
 
+enum class Gradient_mode { given, local, global_energy, global_curvature, tangent_plane };
+
+const char* gradient_mode_name(Gradient_mode mode) {
+  switch (mode) {
+  case Gradient_mode::given:
+    return "given";
+  case Gradient_mode::local:
+    return "local";
+  case Gradient_mode::global_energy:
+    return "global-energy";
+  case Gradient_mode::global_curvature:
+    return "global-curvature";
+  case Gradient_mode::tangent_plane:
+    return "tangent-plane";
+  }
+  return "";
+}
+
+/// The enumerator's name, for the report (`to_string()` gives the sentence for the warning).
+const char* status_name(DDT::Gradient_estimation_status status) {
+  switch (status) {
+  case DDT::Gradient_estimation_status::ok:
+    return "ok";
+  case DDT::Gradient_estimation_status::stabilized:
+    return "stabilized";
+  case DDT::Gradient_estimation_status::not_converged:
+    return "not_converged";
+  case DDT::Gradient_estimation_status::too_few_neighbours:
+    return "too_few_neighbours";
+  case DDT::Gradient_estimation_status::degenerate_neighbourhood:
+    return "degenerate_neighbourhood";
+  case DDT::Gradient_estimation_status::singular_system:
+    return "singular_system";
+  }
+  return "unknown";
+}
+
 const char* mode_name(Mode mode) {
   switch (mode) {
   case Mode::planar:
@@ -123,6 +174,7 @@ const char* mode_name(Mode mode) {
 struct Fit_options {
   std::string input, triangles, report, grid_out, query, query_out, mesh_out, triangles_out;
   bool gradients_option = false;
+  Gradient_mode gradients = Gradient_mode::given;
   std::string extrapolation_name = "none";
   DDT::Extrapolation extrapolation = DDT::Extrapolation::none;
   std::size_t grid = 0, subdivisions = 8;
@@ -143,10 +195,19 @@ Fit_options parse_fit_options(const std::vector<std::string>& args) {
   o.mesh_out = options.get("--mesh-out");
   o.triangles_out = options.get("--triangles-out");
   if (options.has("--gradients")) {
-    if (options.get("--gradients") != "given")
-      throw Input_error("unknown value '" + options.get("--gradients") +
-                        "' for --gradients: the only choice is 'given' (gradient estimators come "
-                        "with 'ddt optimize')");
+    const std::string name = options.get("--gradients");
+    bool known = false;
+    for (Gradient_mode m :
+         {Gradient_mode::given, Gradient_mode::local, Gradient_mode::global_energy,
+          Gradient_mode::global_curvature, Gradient_mode::tangent_plane})
+      if (name == gradient_mode_name(m)) {
+        o.gradients = m;
+        known = true;
+      }
+    if (!known)
+      throw Input_error("unknown value '" + name +
+                        "' for --gradients: expected given, local, global-energy, "
+                        "global-curvature or tangent-plane");
     o.gradients_option = true;
   }
   o.extrapolation_name = options.get("--extrapolation", "none");
@@ -214,20 +275,38 @@ Sites read_sites(const Fit_options& o) {
   std::vector<std::string> present, missing;
   for (const std::string& c : gradient_columns)
     (csv.has(c) ? present : missing).push_back(c);
+  const std::string gradients = gradient_mode_name(o.gradients);
+  const bool planar_estimator = o.gradients == Gradient_mode::local ||
+                                o.gradients == Gradient_mode::global_energy ||
+                                o.gradients == Gradient_mode::global_curvature;
   if (sites.mode == Mode::parametric) {
     if (!present.empty())
       fail("x,y,z data (parametric surface mode) takes its gradients from the vertex normals; "
            "unexpected column '" +
            present[0] + "'");
     if (o.gradients_option)
-      throw Input_error("--gradients given does not apply to x,y,z data (parametric surface "
-                        "mode), whose gradients come from the vertex normals");
-  } else if (present.empty()) {
-    fail("no gradient columns (" + join(gradient_columns, ",") +
-         "): --gradients given (the only choice so far) needs them; gradient estimators come "
-         "with 'ddt optimize'");
-  } else if (!missing.empty()) {
-    fail("column '" + present[0] + "' needs column '" + missing[0] + "'");
+      throw Input_error("--gradients " + gradients +
+                        " does not apply to x,y,z data (parametric surface mode), whose "
+                        "gradients come from the vertex normals");
+  } else {
+    if (sites.mode == Mode::planar && o.gradients == Gradient_mode::tangent_plane)
+      throw Input_error("--gradients tangent-plane is for data on a surface (x,y,z,f); for "
+                        "planar data use local, global-energy or global-curvature");
+    if (sites.mode == Mode::surface && planar_estimator)
+      throw Input_error("--gradients " + gradients +
+                        " is for planar data (x,y,f); for data on a surface (x,y,z,f) use "
+                        "tangent-plane");
+    if (planar_estimator && o.gradients != Gradient_mode::local && !o.triangles.empty())
+      throw Input_error("--gradients " + gradients +
+                        " needs the Delaunay triangulation (no --triangles); --gradients local "
+                        "works with --triangles too");
+    if (present.empty() && o.gradients == Gradient_mode::given)
+      fail("no gradient columns (" + join(gradient_columns, ",") +
+           "): give them, or estimate the gradients with " +
+           (sites.mode == Mode::planar ? "--gradients local (or global-energy, global-curvature)"
+                                       : "--gradients tangent-plane"));
+    if (!present.empty() && !missing.empty())
+      fail("column '" + present[0] + "' needs column '" + missing[0] + "'");
   }
 
   // index_of() of an absent column is columns().size(): such a column reads as 0
@@ -304,6 +383,7 @@ struct Timings {
 /// at q to s and the squared distance from q to the triangulation to d2; false if q is outside.
 struct Fitted {
   std::string triangulation, gradients;
+  std::optional<DDT::Gradient_estimation_status> gradient_status; // none for given gradients
   std::vector<Triangle> triangles; // row indices, in the orientation used
   std::vector<std::string> value_columns;
   std::function<double()> energy;
@@ -441,8 +521,12 @@ void finish(const Fit_options& o, const Sites& sites, const Fitted& fitted, Timi
     report.add("triangles_file", o.triangles);
   report.add("mode", mode_name(sites.mode))
       .add("triangulation", fitted.triangulation)
-      .add("gradients", fitted.gradients)
-      .add("extrapolation", o.extrapolation_name)
+      .add("gradients", fitted.gradients);
+  if (fitted.gradient_status)
+    report.add("gradient_status", status_name(*fitted.gradient_status));
+  else
+    report.add_null("gradient_status");
+  report.add("extrapolation", o.extrapolation_name)
       .add("vertices", sites.points.size())
       .add("triangles", fitted.triangles.size());
 
@@ -504,17 +588,71 @@ template <class T> struct Row_map {
   friend reference get(const Row_map& map, key_type v) { return (*map.data)[v->info()]; }
 };
 
-void fit_delaunay(const Fit_options& o, const Sites& sites) {
-  Timings timings;
-  Stopwatch watch;
+/// Receives the estimated gradients of the Delaunay vertices, stored by row.
+struct Row_gradient_map {
+  typedef Delaunay::Vertex_handle key_type;
+  typedef Vector_2 value_type;
+  typedef Vector_2& reference;
+  typedef boost::writable_property_map_tag category;
+  std::vector<Vector_2>* data;
+  friend void put(const Row_gradient_map& map, key_type v, const Vector_2& g) {
+    (*map.data)[v->info()] = g;
+  }
+};
+
+/// Estimation problems are warnings, not errors: every vertex still gets a gradient.
+void warn_about_status(Gradient_mode mode, DDT::Gradient_estimation_status status) {
+  if (status == DDT::Gradient_estimation_status::ok ||
+      status == DDT::Gradient_estimation_status::stabilized)
+    return;
+  std::cerr << "warning: --gradients " << gradient_mode_name(mode) << ": " << status_name(status)
+            << " (" << DDT::to_string(status)
+            << "); a gradient was still written for every vertex\n";
+}
+
+/// The planar estimators on the Delaunay triangulation of the sites; gradients by row.
+DDT::Gradient_estimation_status estimate_planar_gradients(Gradient_mode mode, const Delaunay& dt,
+                                                          const Sites& sites,
+                                                          std::vector<Vector_2>& gradients) {
+  gradients.assign(sites.points.size(), Vector_2(0, 0));
+  const Row_map<double> values{&sites.values};
+  const Row_gradient_map out{&gradients};
+  DDT::Gradient_estimation_status status = DDT::Gradient_estimation_status::ok;
+  switch (mode) {
+  case Gradient_mode::local:
+    status = DDT::estimate_gradients_local_fit(dt, values, out);
+    break;
+  case Gradient_mode::global_energy:
+    status = DDT::estimate_gradients_global_energy(dt, values, out);
+    break;
+  case Gradient_mode::global_curvature:
+    status = DDT::estimate_gradients_minimum_curvature(dt, values, out);
+    break;
+  case Gradient_mode::given:
+  case Gradient_mode::tangent_plane:
+    CGAL_assertion(false); // rejected by read_sites()
+    break;
+  }
+  warn_about_status(mode, status);
+  return status;
+}
+
+void build_delaunay(const Sites& sites, Delaunay& dt) {
   std::vector<std::pair<Point_2, std::size_t>> points;
   for (std::size_t i = 0; i < sites.points.size(); ++i)
     points.emplace_back(Point_2(sites.points[i].x(), sites.points[i].y()), i);
-  Delaunay dt;
   dt.insert(points.begin(), points.end());
+}
+
+void fit_delaunay(const Fit_options& o, const Sites& sites) {
+  Timings timings;
+  Stopwatch watch;
+  Delaunay dt;
+  build_delaunay(sites, dt);
+  const std::size_t n = sites.points.size();
   if (dt.dimension() < 2)
     throw Input_error(sites.origin.line(0), 0,
-                      "all " + std::to_string(points.size()) + " sites (lines " +
+                      "all " + std::to_string(n) + " sites (lines " +
                           std::to_string(sites.origin.lines.front()) + " to " +
                           std::to_string(sites.origin.lines.back()) +
                           ") are collinear: there is no triangle to fit on");
@@ -522,8 +660,13 @@ void fit_delaunay(const Fit_options& o, const Sites& sites) {
 
   watch = Stopwatch();
   std::vector<Vector_2> gradients;
-  for (const Vector_3& g : sites.gradients)
-    gradients.emplace_back(g.x(), g.y());
+  std::optional<DDT::Gradient_estimation_status> status;
+  if (o.gradients == Gradient_mode::given) {
+    for (const Vector_3& g : sites.gradients)
+      gradients.emplace_back(g.x(), g.y());
+  } else {
+    status = estimate_planar_gradients(o.gradients, dt, sites, gradients);
+  }
   timings.gradients = watch.seconds();
 
   typedef DDT::Clough_tocher_interpolant_2<Delaunay, Row_map<double>, Row_map<Vector_2>>
@@ -533,7 +676,8 @@ void fit_delaunay(const Fit_options& o, const Sites& sites) {
   Delaunay::Face_handle hint;
   Fitted fitted;
   fitted.triangulation = "delaunay";
-  fitted.gradients = "given";
+  fitted.gradients = gradient_mode_name(o.gradients);
+  fitted.gradient_status = status;
   for (Delaunay::Face_handle f : dt.finite_face_handles())
     fitted.triangles.push_back(
         {{f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()}});
@@ -560,7 +704,8 @@ void store(const std::array<double, 3>& value, double* s) {
 template <class Value, class Gradient>
 void fit_mesh(const Fit_options& o, const Sites& sites, Mesh& mesh, const Triangle_list& triangles,
               const std::vector<Value>& values, const std::vector<Gradient>& gradients,
-              const std::string& gradient_name, Timings& timings) {
+              const std::string& gradient_name,
+              std::optional<DDT::Gradient_estimation_status> gradient_status, Timings& timings) {
   auto value_map = mesh.add_property_map<Vertex_index, Value>("v:ddt_value").first;
   auto gradient_map = mesh.add_property_map<Vertex_index, Gradient>("v:ddt_gradient").first;
   for (Vertex_index v : mesh.vertices()) {
@@ -574,6 +719,7 @@ void fit_mesh(const Fit_options& o, const Sites& sites, Mesh& mesh, const Triang
   Fitted fitted;
   fitted.triangulation = "given";
   fitted.gradients = gradient_name;
+  fitted.gradient_status = gradient_status;
   fitted.triangles = triangles.triangles;
   fitted.value_columns = sites.mode == Mode::parametric ? std::vector<std::string>{"sx", "sy", "sz"}
                                                         : std::vector<std::string>{"s"};
@@ -613,7 +759,34 @@ void fit_given_triangulation(const Fit_options& o, const Sites& sites) {
   timings.triangulation = watch.seconds();
 
   if (sites.mode != Mode::parametric) {
-    fit_mesh(o, sites, mesh, triangles, sites.values, sites.gradients, "given", timings);
+    watch = Stopwatch();
+    std::vector<Vector_3> gradients = sites.gradients;
+    std::optional<DDT::Gradient_estimation_status> status;
+    if (o.gradients == Gradient_mode::local) {
+      // the planar estimators take a Triangulation_2; the local fit uses the nearest
+      // neighbours, not the triangles, so the Delaunay triangulation of the sites serves
+      Delaunay dt;
+      build_delaunay(sites, dt);
+      std::vector<Vector_2> planar;
+      status = estimate_planar_gradients(o.gradients, dt, sites, planar);
+      for (std::size_t i = 0; i < planar.size(); ++i)
+        gradients[i] = Vector_3(planar[i].x(), planar[i].y(), 0);
+    } else if (o.gradients == Gradient_mode::tangent_plane) {
+      auto values = mesh.add_property_map<Vertex_index, double>("v:ddt_input_value").first;
+      auto estimated =
+          mesh.add_property_map<Vertex_index, Vector_3>("v:ddt_estimated_gradient").first;
+      for (Vertex_index v : mesh.vertices())
+        values[v] = sites.values[std::size_t(v)];
+      status = DDT::estimate_gradients_tangent_plane(mesh, values, estimated);
+      warn_about_status(o.gradients, *status);
+      for (Vertex_index v : mesh.vertices())
+        gradients[std::size_t(v)] = estimated[v];
+      mesh.remove_property_map(estimated);
+      mesh.remove_property_map(values);
+    }
+    timings.gradients = watch.seconds();
+    fit_mesh(o, sites, mesh, triangles, sites.values, gradients, gradient_mode_name(o.gradients),
+             status, timings);
     return;
   }
   // Vector-valued data: the coordinates themselves, with the tangent-plane projector rows as
@@ -632,7 +805,8 @@ void fit_given_triangulation(const Fit_options& o, const Sites& sites) {
   }
   mesh.remove_property_map(normals);
   timings.gradients = watch.seconds();
-  fit_mesh(o, sites, mesh, triangles, coordinates, projectors, "vertex-normal projectors", timings);
+  fit_mesh(o, sites, mesh, triangles, coordinates, projectors, "vertex-normal projectors",
+           std::nullopt, timings);
 }
 
 } // namespace
