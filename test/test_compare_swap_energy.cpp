@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_random.h"
+
 #include <CGAL/CORE_Expr.h>
 #include <CGAL/Clough_tocher_spline_traits_2.h>
 #include <CGAL/Clough_tocher_spline_traits_3.h>
@@ -50,21 +52,7 @@ const char* name(Comparison_result r) {
   return r == SMALLER ? "SMALLER" : (r == EQUAL ? "EQUAL" : "LARGER");
 }
 
-// Portable random numbers (std:: distributions differ between standard libraries).
-class Rng {
-  std::mt19937_64 engine_;
-
-public:
-  explicit Rng(std::uint64_t seed) : engine_(seed) {}
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * (double(engine_() >> 11) * 0x1.0p-53);
-  }
-  int integer(int lo, int hi) { return lo + int(engine_() % std::uint64_t(hi - lo + 1)); }
-  /// A multiple of 2^-bits in [lo, hi].
-  double dyadic(double lo, double hi, int bits) {
-    return std::round(uniform(lo, hi) * std::ldexp(1.0, bits)) * std::ldexp(1.0, -bits);
-  }
-};
+typedef Portable_rng Rng;
 
 // -------------------------------------------------------------------------------------------------
 // Quadrilaterals in doubles: p = (a, b, c, d), values f and gradients g at them.

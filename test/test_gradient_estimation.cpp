@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_random.h"
+
 #include <CGAL/Clough_tocher_interpolant_2.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -43,16 +45,7 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
 typedef CGAL::Exact_predicates_exact_constructions_kernel Epeck;
 using DDT::Gradient_estimation_status;
 
-// Portable random numbers (std:: distributions differ between standard libraries).
-class Rng {
-  std::mt19937_64 engine_;
-
-public:
-  explicit Rng(std::uint64_t seed) : engine_(seed) {}
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * (double(engine_() >> 11) * 0x1.0p-53);
-  }
-};
+typedef Portable_rng Rng;
 
 // f = c0 + c1 x + c2 y + c3 x^2 + c4 x y + c5 y^2
 struct Quadratic {

@@ -226,8 +226,9 @@ root, no division; see `Compare_swap_energy_3_impl`), so that exact ties such as
 a planar quadrilateral (where `sqrt(s_0) + sqrt(s_1) = sqrt(s_2) + sqrt(s_3)`) give `EQUAL`.
 Compared with an exact number type with square roots (`CORE::Expr`), this keeps the exact stage in
 the rational kernel that Epeck uses and needs no separation bound: CORE must reach one to certify
-an exact tie, which took 15 s and 400 MB for a single tie on the unit square, against about 0.3 ms
-here. Both are tested to agree away from ties.
+an exact tie: for the quadratic x^2 + x y - y^2 on the unit square in z = 0 (one call of
+`Compare_swap_energy_3_impl`, -O2, on a machine that was also compiling) CORE took 54 s and 0.8 GB,
+repeated squaring 0.4 ms. Both are tested to agree away from ties.
 
 Degenerate input: a collinear triangle in either pair is a precondition violation. The caller must
 first check that the swap is valid for a surface mesh: the new edge `(c, d)` does not exist yet,
