@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Writes report.md and its PNG pictures from the outputs of scripts/run_main_job.sh.
+"""Writes report.md and its PNG pictures from the outputs of scripts/run_main_job.sh (the point-cloud
+section comes from reconstruct_report.py).
 
 Usage: python3 scripts/make_report.py build/report
 """
@@ -442,6 +443,10 @@ def main():
         lines += [f"![plate]({plot_plate(report_dir)})", ""]
     if "ship" in reports:
         lines += [f"![ship]({plot_ship(report_dir)})", ""]
+
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import reconstruct_report  # noqa: E402
+    lines += reconstruct_report.section(report_dir)
 
     path = os.path.join(report_dir, "report.md")
     with open(path, "w") as f:

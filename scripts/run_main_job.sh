@@ -2,7 +2,8 @@
 # The main job: builds the ddt tool, fits the Clough-Tocher spline to the bundled data sets (the two
 # Sharma-Sha seed problems and Franke's 100 nodes) over the Delaunay, the seed's and the
 # data-dependent (ddt optimize) triangulations, and writes build/report/report.md with energy
-# tables and pictures. Usage: scripts/run_main_job.sh
+# tables and pictures, then reconstructs smooth surfaces from point clouds (a synthetic hull and the
+# vertices of three scans). Usage: scripts/run_main_job.sh
 # With DDT_EXE set, that executable is used and nothing is built; DDT_REPORT_DIR overrides the
 # output folder (default build/report).
 set -euo pipefail
@@ -75,6 +76,19 @@ fit franke_100_global_energy --input data/franke_100.csv --gradients global-ener
 optimize franke_100_global_energy_ddt --input data/franke_100.csv --gradients global-energy \
   --reestimate 5 --grid 101 --grid-out "$out/franke_100_global_energy_ddt_grid.csv" \
   --triangles-out "$out/franke_100_global_energy_ddt_triangles.txt"
+
+# Point clouds to smooth surfaces (ddt reconstruct): a synthetic Wigley-type hull with its true
+# surface, and the vertices of three meshes of CGAL's data set (the meshes are the references).
+reconstruct() { # reconstruct NAME INPUT REFERENCE
+  run reconstruct "reconstruct_$1" --input "$2" --reference "$3" --quiet \
+    --uv-out "$out/reconstruct_$1_uv.off" --mesh-out "$out/reconstruct_$1_mesh.off" \
+    --surface-out "$out/reconstruct_$1_surface.off"
+}
+/usr/bin/python3 benchmark/reconstruct_study.py --write-cloud wigley 3000 "$out/wigley.xyz"
+reconstruct wigley "$out/wigley.xyz" "$out/wigley_truth.off"
+for scan in nefertiti mushroom patch-01; do
+  reconstruct "$scan" "data/$scan.off" "data/$scan.off"
+done
 
 /usr/bin/python3 scripts/make_report.py "$out"
 echo "report: $(cd "$out" && pwd)/report.md"

@@ -1,6 +1,8 @@
 // End-to-end tests of the `ddt` program: runs the built executable (env DDT_EXE) on the bundled
 // data and on malformed files, and checks its reports and outputs against the library used
 // directly.
+#include "ddt_cli_fixture.h"
+
 #include <gtest/gtest.h>
 
 #include <CGAL/Clough_tocher_interpolant_2.h>
@@ -10,12 +12,6 @@
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-
-#include <boost/property_tree/json_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -32,89 +28,9 @@
 namespace {
 
 namespace fs = std::filesystem;
+using namespace ddt_test;
 namespace DDT = CGAL::Data_dependent_triangulation;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-
-std::string data_dir() {
-  if (const char* dir = std::getenv("DDT_TEST_DATA"))
-    return dir;
-#ifdef DDT_TEST_DATA_DIR
-  return DDT_TEST_DATA_DIR;
-#else
-  return "test/data";
-#endif
-}
-std::string data(const std::string& name) { return data_dir() + "/" + name; }
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-}
-
-struct Ddt_result {
-  int status = -1;
-  std::string out, err;
-};
-
-class DdtCli : public ::testing::Test {
-protected:
-  void SetUp() override {
-    const char* exe = std::getenv("DDT_EXE");
-    if (!exe || !*exe)
-      GTEST_SKIP() << "DDT_EXE is not set (the ddt tool is not built)";
-    exe_ = exe;
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("ddt_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!dir_.empty() && !HasFailure())
-      fs::remove_all(dir_);
-  }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  /// Runs `ddt args...`; every argument is quoted for the shell.
-  Ddt_result ddt(const std::vector<std::string>& args) const {
-    auto quote = [](const std::string& s) {
-      std::string q = "'";
-      for (char c : s)
-        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-      return q + "'";
-    };
-    std::string command = quote(exe_);
-    for (const std::string& a : args)
-      command += " " + quote(a);
-    const std::string out = path("stdout.txt"), err = path("stderr.txt");
-    command += " > " + quote(out) + " 2> " + quote(err);
-    const int raw = std::system(command.c_str());
-    Ddt_result run;
-    // a crash (signal) leaves WIFEXITED false and the status at -1, which no test expects
-    if (raw != -1 && WIFEXITED(raw))
-      run.status = WEXITSTATUS(raw);
-    run.out = read_text(out);
-    run.err = read_text(err);
-    return run;
-  }
-
-  boost::property_tree::ptree report(const std::string& file) const {
-    boost::property_tree::ptree tree;
-    boost::property_tree::read_json(file, tree);
-    return tree;
-  }
-
-  std::string exe_;
-  fs::path dir_;
-};
 
 struct Csv {
   std::vector<std::string> header;

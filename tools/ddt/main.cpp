@@ -2,6 +2,7 @@
 // status (0 success, 2 bad usage or input, 1 internal error), never a crash.
 #include "errors.h"
 #include "fit.h"
+#include "reconstruct.h"
 
 #include <exception>
 #include <iostream>
@@ -14,7 +15,8 @@ const char* const usage =
     "usage: ddt <command> [options]\n"
     "\n"
     "Smooth (C1 Clough-Tocher) surfaces through scattered data, over Delaunay, user-given or\n"
-    "data-dependent triangulations, in the plane and on triangle meshes in R^3.\n"
+    "data-dependent triangulations, in the plane and on triangle meshes in R^3; smooth\n"
+    "surfaces from point clouds.\n"
     "\n"
     "commands:\n"
     "  fit       fit the spline to data with given or estimated gradients; report its\n"
@@ -22,6 +24,9 @@ const char* const usage =
     "            sampled surface\n"
     "  optimize  the same on a data-dependent triangulation: edge swaps that lower the\n"
     "            spline's energy (or another criterion) first\n"
+    "  reconstruct\n"
+    "            from a point cloud of a disk-like surface: a triangulation of the samples,\n"
+    "            a regular remesh and a smooth B-spline (or Clough-Tocher) surface\n"
     "\n"
     "Run 'ddt <command> --help' for the options of a command.\n"
     "Exit status: 0 on success, 2 on bad usage or input, 1 on an internal error.\n";
@@ -43,6 +48,8 @@ int main(int argc, char** argv) {
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (command == "fit" || command == "optimize")
       return ddt::fit_command(command, rest);
+    if (command == "reconstruct")
+      return ddt::reconstruct_command(rest);
     throw ddt::Input_error("unknown command '" + command + "' (see ddt --help)");
   } catch (const ddt::Input_error& e) {
     std::cerr << "error: " << e.what() << '\n';

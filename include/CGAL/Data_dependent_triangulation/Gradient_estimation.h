@@ -77,7 +77,6 @@ enum class Tangent_plane_fit {
 };
 
 namespace internal_np {
-struct number_of_neighbours_t {};
 struct convergence_tolerance_t {};
 struct number_of_rings_t {};
 struct tangent_plane_fit_t {};
@@ -85,11 +84,6 @@ struct tangent_plane_fit_t {};
 
 namespace parameters {
 
-/// \ingroup PkgDataDependentTriangulationRef
-/// Named parameter of `estimate_gradients_local_fit()`: the number NQ of nearest neighbours in
-/// the least-squares fit (Renka's recommended value 13; at least 5).
-/// `number_of_neighbours(k, rest)` prepends it to the parameter chain `rest`.
-CGAL_DDT_PACKAGE_PARAMETER(number_of_neighbours, std::size_t)
 /// \ingroup PkgDataDependentTriangulationRef
 /// Named parameter of `estimate_gradients_minimum_curvature()`: the iteration stops when no
 /// gradient component changes by more than this times max(1, |new component|) (default 1e-6, as

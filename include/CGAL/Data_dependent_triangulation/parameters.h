@@ -51,7 +51,23 @@ enum class Flip_order {
   sweep
 };
 
+/// \ingroup PkgDataDependentTriangulationPipeline
+/// The convex curve onto which a boundary is mapped, by chord length: the boundary loop of
+/// `meshless_parameterize()` and the mesh border of the fixed-border methods of
+/// `parameterize_disk_mesh()`. Both domains lie in the unit square.
+enum class Parameter_domain_border {
+  /// The circle of centre (1/2, 1/2) and radius 1/2, inscribed in the unit square (the first
+  /// loop point of `meshless_parameterize()` goes to (1, 1/2)).
+  circle,
+  /// The boundary of the unit square [0,1]^2 (`meshless_parameterize()` puts the first loop point
+  /// at (0,0) and the loop points closest to 1/4, 1/2 and 3/4 of the loop's length at the other
+  /// corners).
+  square
+};
+
 namespace internal_np {
+struct number_of_neighbours_t {};
+struct parameter_domain_border_t {};
 struct extrapolation_t {};
 struct flip_order_t {};
 struct maximum_normal_angle_t {};
@@ -77,6 +93,19 @@ CGAL_DDT_PACKAGE_PARAMETER(flip_order, Flip_order)
 /// which the surface bends more are sharp features, never removed nor created.
 /// `maximum_normal_angle(degrees, more)` puts it in front of the parameter chain `more`.
 CGAL_DDT_PACKAGE_PARAMETER(maximum_normal_angle, double)
+
+/// \ingroup PkgDataDependentTriangulationRef
+/// Named parameter: a number of nearest neighbours, the number NQ of the least-squares fits of
+/// `estimate_gradients_local_fit()` (Renka's recommended value 13; at least 5) and the k of
+/// `meshless_parameterize()` (default 12). `number_of_neighbours(k, rest)` prepends it to the
+/// parameter chain `rest`.
+CGAL_DDT_PACKAGE_PARAMETER(number_of_neighbours, std::size_t)
+
+/// \ingroup PkgDataDependentTriangulationPipeline
+/// Named parameter: the `Parameter_domain_border` of `meshless_parameterize()` and of the
+/// fixed-border methods of `parameterize_disk_mesh()` (default `Parameter_domain_border::circle`).
+/// `parameter_domain_border(b, more)` puts it in front of the parameter chain `more`.
+CGAL_DDT_PACKAGE_PARAMETER(parameter_domain_border, Parameter_domain_border)
 
 } // namespace parameters
 } // namespace Data_dependent_triangulation

@@ -1,0 +1,171 @@
+// Copyright (c) 2026 The Data_dependent_triangulation authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Helpers of parameterize_disk_mesh() and remesh_in_parameter_domain(): topology counts of a face
+// graph, the choice of the first border corner, uv orientation and the distortion measures.
+
+#ifndef CGAL_DATA_DEPENDENT_TRIANGULATION_INTERNAL_MESH_PARAMETERIZATION_HELPERS_H
+#define CGAL_DATA_DEPENDENT_TRIANGULATION_INTERNAL_MESH_PARAMETERIZATION_HELPERS_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/number_utils.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Data_dependent_triangulation {
+
+namespace internal {
+
+// Counts that decide whether a face graph is a topological disk.
+struct Disk_topology {
+  std::size_t vertices = 0, edges = 0, faces = 0, non_triangle_faces = 0;
+  std::size_t components = 0, border_cycles = 0;
+  long euler_characteristic() const { return long(vertices) - long(edges) + long(faces); }
+  bool is_disk() const {
+    return faces != 0 && non_triangle_faces == 0 && components == 1 && border_cycles == 1 &&
+           euler_characteristic() == 1;
+  }
+  std::string description() const {
+    return std::to_string(components) + " connected component(s), " +
+           std::to_string(border_cycles) + " border cycle(s), Euler characteristic " +
+           std::to_string(euler_characteristic()) + " (V = " + std::to_string(vertices) +
+           ", E = " + std::to_string(edges) + ", F = " + std::to_string(faces) +
+           "); a disk has 1, 1 and 1";
+  }
+};
+
+// Union-find with path halving (components of the vertex graph).
+inline std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+template <class FaceGraph> Disk_topology compute_disk_topology(const FaceGraph& mesh) {
+  Disk_topology t;
+  const auto vim = CGAL::get_initialized_vertex_index_map(mesh);
+  const auto him = CGAL::get_initialized_halfedge_index_map(mesh);
+  std::size_t vertex_bound = 0, halfedge_bound = 0;
+  for (auto v : vertices(mesh)) {
+    ++t.vertices;
+    vertex_bound = (std::max)(vertex_bound, std::size_t(get(vim, v)) + 1);
+  }
+  for (auto h : halfedges(mesh))
+    halfedge_bound = (std::max)(halfedge_bound, std::size_t(get(him, h)) + 1);
+  for (auto f : faces(mesh)) {
+    ++t.faces;
+    if (CGAL::halfedges_around_face(halfedge(f, mesh), mesh).size() != 3)
+      ++t.non_triangle_faces;
+  }
+  std::vector<std::size_t> parent(vertex_bound);
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  for (auto e : edges(mesh)) {
+    ++t.edges;
+    const auto h = halfedge(e, mesh);
+    const std::size_t a = find_root(parent, get(vim, source(h, mesh)));
+    const std::size_t b = find_root(parent, get(vim, target(h, mesh)));
+    if (a != b)
+      parent[(std::max)(a, b)] = (std::min)(a, b);
+  }
+  for (auto v : vertices(mesh))
+    if (find_root(parent, get(vim, v)) == std::size_t(get(vim, v)))
+      ++t.components;
+  std::vector<char> seen(halfedge_bound, 0);
+  for (auto h : halfedges(mesh)) {
+    if (!is_border(h, mesh) || seen[get(him, h)])
+      continue;
+    ++t.border_cycles;
+    auto g = h;
+    do {
+      seen[get(him, g)] = 1;
+      g = next(g, mesh);
+    } while (g != h);
+  }
+  return t;
+}
+
+template <class P> double signed_area_2(const P& a, const P& b, const P& c) {
+  const double ax = CGAL::to_double(a.x()), ay = CGAL::to_double(a.y());
+  return 0.5 * ((CGAL::to_double(b.x()) - ax) * (CGAL::to_double(c.y()) - ay) -
+                (CGAL::to_double(b.y()) - ay) * (CGAL::to_double(c.x()) - ax));
+}
+
+// Exact orientation of three uv points rounded to double.
+template <class P> CGAL::Orientation uv_orientation(const P& a, const P& b, const P& c) {
+  typedef CGAL::Epick::Point_2 Q;
+  return CGAL::orientation(Q(CGAL::to_double(a.x()), CGAL::to_double(a.y())),
+                           Q(CGAL::to_double(b.x()), CGAL::to_double(b.y())),
+                           Q(CGAL::to_double(c.x()), CGAL::to_double(c.y())));
+}
+
+typedef std::array<double, 3> Vector3d;
+inline Vector3d sub3(const Vector3d& a, const Vector3d& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+inline double dot3(const Vector3d& a, const Vector3d& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+inline Vector3d cross3(const Vector3d& a, const Vector3d& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline double norm3(const Vector3d& a) { return std::sqrt(dot3(a, a)); }
+// Angle between two vectors, atan2 form (accurate near 0 and pi).
+inline double angle3(const Vector3d& a, const Vector3d& b) {
+  return std::atan2(norm3(cross3(a, b)), dot3(a, b));
+}
+template <class P3> Vector3d to_vector3(const P3& p) {
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+template <class P2> Vector3d to_vector3_2d(const P2& p) {
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), 0.0};
+}
+
+// The border halfedge whose source has the smallest sum of incident face angles; ties keep the
+// first in halfedges(mesh) order.
+template <class TriangleMesh, class VertexPointMap>
+typename boost::graph_traits<TriangleMesh>::halfedge_descriptor
+sharpest_border_halfedge(const TriangleMesh& mesh, VertexPointMap vpm) {
+  typename boost::graph_traits<TriangleMesh>::halfedge_descriptor best =
+      boost::graph_traits<TriangleMesh>::null_halfedge();
+  double best_sum = std::numeric_limits<double>::infinity();
+  for (auto h : halfedges(mesh)) {
+    if (!is_border(h, mesh))
+      continue;
+    const auto v = source(h, mesh);
+    double sum = 0;
+    for (auto g : CGAL::halfedges_around_target(v, mesh)) {
+      if (is_border(g, mesh))
+        continue;
+      // g ends at v inside its face: angle between (prev source - v) and (next target - v)
+      const Vector3d p = to_vector3(get(vpm, v));
+      const Vector3d a = to_vector3(get(vpm, source(g, mesh)));
+      const Vector3d b = to_vector3(get(vpm, target(next(g, mesh), mesh)));
+      sum += angle3(sub3(a, p), sub3(b, p));
+    }
+    if (sum < best_sum) {
+      best_sum = sum;
+      best = h;
+    }
+  }
+  return best;
+}
+
+} // namespace internal
+} // namespace Data_dependent_triangulation
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,714 @@
+// Copyright (c) 2026 The Data_dependent_triangulation authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_DATA_DEPENDENT_TRIANGULATION_MESHLESS_PARAMETERIZATION_H
+#define CGAL_DATA_DEPENDENT_TRIANGULATION_MESHLESS_PARAMETERIZATION_H
+
+#include <CGAL/Data_dependent_triangulation/internal/Meshless_parameterization_impl.h>
+#include <CGAL/Data_dependent_triangulation/parameters.h>
+
+#include <CGAL/Fuzzy_sphere.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <iterator>
+#include <queue>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Data_dependent_triangulation {
+
+/// \ingroup PkgDataDependentTriangulationPipeline
+/// The convex-combination weights lambda_ij of `meshless_parameterize()`.
+enum class Meshless_weights {
+  /// lambda_ij = 1 / |N_i| on all neighbours N_i (Tutte's barycentric map of the neighbourhood
+  /// graph). No linear precision.
+  uniform,
+  /// lambda_ij proportional to 1 / |p_i - p_j|^p (3D distances) on all neighbours N_i, p the
+  /// `inverse_distance_power` (0 uniform, 1/2 centripetal, 1 chord length). No linear precision.
+  inverse_distance,
+  /// Floater's shape-preserving weights (CAGD 14, 1997) on the local ring in the local
+  /// least-squares plane: the average, over the ring points q_l, of the barycentric coordinates of
+  /// p_i in the ring triangle (q_l, q_r, q_r+1) that contains it. Positive; reproduce linear
+  /// functions of the local plane.
+  shape_preserving,
+  /// Floater's mean value weights (CAGD 20, 2003) on the local ring in the local least-squares
+  /// plane: (tan(alpha_{j-1}/2) + tan(alpha_j/2)) / |q_j - p_i|, normalised. Positive; reproduce
+  /// linear functions of the local plane.
+  mean_value
+};
+
+/// \ingroup PkgDataDependentTriangulationPipeline
+/// Outcome of `meshless_parameterize()`. On any status but `success`, the output `uv` is empty.
+enum class Meshless_parameterization_status {
+  /// The parameter points were computed.
+  success,
+  /// Fewer than 4 input points.
+  too_few_points,
+  /// A point has a NaN or infinite coordinate (the message names it).
+  invalid_point,
+  /// Two input points are equal (the message names both).
+  duplicate_points,
+  /// All input points lie on one line: there is no surface to parameterize.
+  collinear_points,
+  /// `number_of_neighbours` is below 3, or some point has fewer than 3 neighbours within
+  /// `neighbor_radius` (the message names it).
+  too_few_neighbours,
+  /// The neighbours of some point project onto one line of its least-squares plane, so there is no
+  /// local triangulation (the message names the point).
+  degenerate_neighbourhood,
+  /// The neighbourhood graph is not connected, or some interior point has no chain of neighbours
+  /// (through positive weights) to the boundary; the linear system would be singular.
+  disconnected_neighbourhood_graph,
+  /// The automatic rule found no closed boundary loop, another loop of at least 5 points (a hole
+  /// or a second component), or a longest loop that holds fewer than half of the points lying on
+  /// the hull of their projected neighbours; the message gives the counts.
+  boundary_not_found,
+  /// The user-given `boundary_points` / `boundary_parameters` are not usable (fewer than 3 points,
+  /// an index out of range or repeated, sizes that differ, a non-finite parameter).
+  invalid_boundary,
+  /// The sparse LU factorisation failed or its solution is not finite or does not solve the
+  /// system to a relative residual of 1e-8.
+  singular_system
+};
+
+/// \ingroup PkgDataDependentTriangulationPipeline
+/// A short human-readable description of `status` (details are in the result's `message`).
+inline const char* to_string(Meshless_parameterization_status status) {
+  switch (status) {
+  case Meshless_parameterization_status::success:
+    return "success";
+  case Meshless_parameterization_status::too_few_points:
+    return "too few points (at least 4 are needed)";
+  case Meshless_parameterization_status::invalid_point:
+    return "a point has a NaN or infinite coordinate";
+  case Meshless_parameterization_status::duplicate_points:
+    return "two points are equal";
+  case Meshless_parameterization_status::collinear_points:
+    return "all points are collinear";
+  case Meshless_parameterization_status::too_few_neighbours:
+    return "too few neighbours (at least 3 per point are needed)";
+  case Meshless_parameterization_status::degenerate_neighbourhood:
+    return "the neighbours of a point are collinear in its least-squares plane";
+  case Meshless_parameterization_status::disconnected_neighbourhood_graph:
+    return "the neighbourhood graph does not connect every point to the boundary";
+  case Meshless_parameterization_status::boundary_not_found:
+    return "no single closed boundary loop was found";
+  case Meshless_parameterization_status::invalid_boundary:
+    return "the given boundary points or parameters are invalid";
+  case Meshless_parameterization_status::singular_system:
+    return "the linear system is singular or was not solved accurately";
+  }
+  return "unknown meshless parameterization status"; // not reached: every enumerator is handled
+}
+
+/// \ingroup PkgDataDependentTriangulationPipeline
+/// What `meshless_parameterize()` reports besides the parameter points.
+struct Meshless_parameterization_result {
+  /// `success` or the reason of the failure.
+  Meshless_parameterization_status status = Meshless_parameterization_status::success;
+  /// Details, naming the offending point index or indices; empty on success.
+  std::string message;
+  /// Indices of the boundary points in loop order (counterclockwise in uv for the automatic and the
+  /// circle/square placements). Filled as soon as the loop is known, also if a later step fails.
+  std::vector<std::size_t> boundary;
+  /// Automatic boundary only: the boundary candidates that are not on the loop (treated as interior
+  /// points).
+  std::size_t number_of_other_boundary_candidates = 0;
+  /// Non-boundary points that got inverse-distance (p = 1) weights on N_i instead of the requested
+  /// ring weights: their local ring is still open with 8k neighbours (an open ring has no
+  /// shape-preserving or mean value weights), or the ring weights were not all finite and positive
+  /// in floating point (a nearly flat ring triangle).
+  std::size_t number_of_fallback_points = 0;
+  /// Over all non-boundary points i, the local triangles (p_i, r_j, r_j+1) of consecutive ring
+  /// points that have a different orientation in uv than in the consistently oriented local plane
+  /// (degenerate uv triangles count as flipped). 0 is necessary (not sufficient) for the uv
+  /// Delaunay triangulation to match the local triangulations.
+  std::size_t number_of_flipped_local_triangles = 0;
+  /// Total number of such local triangles.
+  std::size_t number_of_local_triangles = 0;
+};
+
+/// \ingroup PkgDataDependentTriangulationPipeline
+/// The type of the named parameter `parameters::boundary_parameters()`: one (u, v) per boundary
+/// point.
+typedef std::vector<std::pair<double, double>> Meshless_boundary_parameters;
+
+namespace internal_np {
+struct meshless_weights_t {};
+struct inverse_distance_power_t {};
+struct boundary_points_t {};
+struct boundary_parameters_t {};
+} // namespace internal_np
+
+namespace parameters {
+/// \ingroup PkgDataDependentTriangulationPipeline
+/// Named parameter of `meshless_parameterize()`: the `Meshless_weights` (default
+/// `shape_preserving`).
+CGAL_DDT_PACKAGE_PARAMETER(meshless_weights, Meshless_weights)
+/// \ingroup PkgDataDependentTriangulationPipeline
+/// Named parameter of `meshless_parameterize()`: the power p of
+/// `Meshless_weights::inverse_distance` (default 1, chord length).
+CGAL_DDT_PACKAGE_PARAMETER(inverse_distance_power, double)
+/// \ingroup PkgDataDependentTriangulationPipeline
+/// Named parameter of `meshless_parameterize()`: the boundary loop, as point indices in loop
+/// order (default: found automatically).
+CGAL_DDT_PACKAGE_PARAMETER(boundary_points, std::vector<std::size_t>)
+/// \ingroup PkgDataDependentTriangulationPipeline
+/// Named parameter of `meshless_parameterize()`: the (u, v) of each of the `boundary_points`, in
+/// the same order (default: placed on the `parameter_domain_border` by chord length). Should
+/// form a convex polygon for the map to be one-to-one.
+CGAL_DDT_PACKAGE_PARAMETER(boundary_parameters, Meshless_boundary_parameters)
+} // namespace parameters
+
+/*!
+\ingroup PkgDataDependentTriangulationPipeline
+
+Meshless parameterization of a point cloud sampled from a disk-like surface (M. S. Floater and
+M. Reimers, *Meshless parameterization and surface reconstruction*, CAGD 18 (2001) 77-92): computes
+one parameter point per input point. Boundary points are fixed on a convex curve; every other point
+is the convex combination u_i = sum_j lambda_ij u_j of its neighbours, a sparse linear system.
+
+Per point p_i:
+1. Neighbours N_i: the k nearest other points (`CGAL::Orthogonal_k_neighbor_search`), or all other
+   points within distance r (inclusive, `CGAL::Fuzzy_sphere`) if `neighbor_radius` r > 0. They are
+   not symmetrized (j in N_i does not imply i in N_j), as in Floater-Reimers.
+2. Local ring: the least-squares plane of {p_i} and N_i (`CGAL::linear_least_squares_fitting_3`);
+   the 2D Delaunay triangulation of the projections; the DT neighbours of p_i in cyclic order.
+   The ring is *closed* if p_i is strictly inside the convex hull of the projections, *open* else.
+3. Weights: `uniform` and `inverse_distance` on all of N_i; `shape_preserving` and `mean_value` on
+   the closed ring, in the local plane (then exact for every point cloud on a plane whose boundary
+   parameters are an affine image of the points: linear precision).
+
+Automatic boundary (when no `boundary_points` is given): the border of the surface that CGAL's
+advancing-front method (`advancing_front_surface_reconstruction()`, Cohen-Steiner and Da) builds
+on the points, with facets whose perimeter exceeds 10 average spacings (mean distance to the 6
+nearest neighbours, `compute_average_spacing()`) refused, so that the front does not bridge the
+boundary of the samples (CGAL's default priority closes open surfaces). The longest border loop
+is the boundary; no loop or a longest loop of length L with L^2 smaller than the area of the
+reconstructed surface (a closed surface, possibly with a gap in its sampling), or another loop of at
+least 5 points and a quarter of the boundary's length in points (a hole or a second component) gives
+`boundary_not_found`; smaller loops are gaps of the reconstruction and their points are interior
+(counted in `number_of_other_boundary_candidates`). Boundary points that the reconstruction bridges
+(a concave stretch of the boundary) are interior points of the parameterization. The loop starts at
+its smallest index and is oriented so that the largest coordinate (in absolute value) of its vector
+area 1/2 sum p_k x p_k+1 is positive: a cloud spread over the xy-plane keeps the orientation of (x,
+y). A user-given loop keeps its order.
+
+Interior points whose ring is open (e.g. next to a sparser region) get their ring from the 2k, 4k,
+then 8k nearest neighbours (stopping at the first closed one); if it is still open they get
+inverse-distance weights (p = 1) on N_i (counted in `number_of_fallback_points`, as are rings
+whose weights are not all finite and positive in floating point).
+
+Parameter points of the boundary: `boundary_parameters` if given, else the loop placed
+counterclockwise on the `parameter_domain_border` by chord length. The system of the interior
+points is solved by `Eigen::SparseLU` (the matrix is not symmetric).
+
+Orientation of the local planes (for `number_of_flipped_local_triangles` only): the normals are made
+consistent by propagation along a maximum-|n_i . n_j| spanning tree of the symmetrized neighbourhood
+graph, and globally so that their sum has a positive dot product with the loop's vector area
+(Stokes: for a consistently oriented surface it is the integral of its normal).
+
+\tparam PointRange a range of items from which `point_map` gives 3D points
+\tparam Point_2 a 2D point type constructible from two `double`
+\param points the point cloud, n points
+\param uv receives n parameter points, `uv[i]` for `points[i]`; cleared on failure
+\param np optional named parameters:
+  - `CGAL::parameters::point_map`: item to `Point_3` (default `CGAL::Identity_property_map`)
+  - `CGAL::parameters::geom_traits`: a kernel for the `Point_3` (default its `Kernel_traits`); only
+    its coordinate accessors are used, the computation is in double precision (exact predicates
+    for the local triangulations and orientations, `Exact_predicates_inexact_constructions_kernel`)
+  - `parameters::number_of_neighbours` (k, default 12, at least 3; clamped to n - 1)
+  - `CGAL::parameters::neighbor_radius` (default 0: use k nearest neighbours)
+  - `parameters::meshless_weights` (default `Meshless_weights::shape_preserving`)
+  - `parameters::inverse_distance_power` (default 1)
+  - `parameters::parameter_domain_border` (default `Parameter_domain_border::circle`)
+  - `parameters::boundary_points`, `parameters::boundary_parameters` (default: automatic)
+
+\return the status (never throws or aborts for bad data), a message naming offending points, the
+        boundary loop, and the flipped-triangle quality count.
+
+Complexity: O(n log n) for the kd-tree, O(n k log k) for the local triangulations, then the sparse
+LU factorisation (COLAMD ordering). Deterministic: the same input gives the same output.
+Terminates on every input. Limitations: the automatic boundary is that of a reconstruction
+(strongly concave stretches may be bridged; pass `boundary_points` then); the one-to-one property of
+Floater's theorem holds for the linear system, not necessarily for a Delaunay triangulation of
+the uv points.
+*/
+template <class PointRange, class Point_2,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Meshless_parameterization_result
+meshless_parameterize(const PointRange& points, std::vector<Point_2>& uv,
+                      const NamedParameters& np = CGAL::parameters::default_values()) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef internal::Meshless_kernel IK;
+  typedef typename std::iterator_traits<typename PointRange::const_iterator>::value_type Item;
+  typedef CGAL::Identity_property_map<Item> Default_point_map;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+      CGAL::internal_np::point_t, NamedParameters, Default_point_map>::type Point_map;
+  typedef typename boost::property_traits<Point_map>::value_type Input_point;
+  typedef typename CGAL::Kernel_traits<Input_point>::Kernel Default_traits;
+  typedef
+      typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::geom_traits_t,
+                                                         NamedParameters, Default_traits>::type Gt;
+  typedef Meshless_parameterization_status Status;
+
+  const Point_map point_map =
+      choose_parameter<Default_point_map>(get_parameter(np, CGAL::internal_np::point_map));
+  const Gt gt = choose_parameter<Gt>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const std::size_t requested_k =
+      choose_parameter(get_parameter(np, internal_np::number_of_neighbours_t()), std::size_t(12));
+  const double radius = choose_parameter(get_parameter(np, CGAL::internal_np::neighbor_radius), 0.);
+  const Meshless_weights weights_kind = choose_parameter(
+      get_parameter(np, internal_np::meshless_weights_t()), Meshless_weights::shape_preserving);
+  const double power =
+      choose_parameter(get_parameter(np, internal_np::inverse_distance_power_t()), 1.);
+  const Parameter_domain_border domain = choose_parameter(
+      get_parameter(np, internal_np::parameter_domain_border_t()), Parameter_domain_border::circle);
+  const std::vector<std::size_t> given_loop = choose_parameter(
+      get_parameter(np, internal_np::boundary_points_t()), std::vector<std::size_t>());
+  const std::vector<std::pair<double, double>> given_uv =
+      choose_parameter(get_parameter(np, internal_np::boundary_parameters_t()),
+                       std::vector<std::pair<double, double>>());
+
+  Meshless_parameterization_result result;
+  uv.clear();
+  auto fail = [&](Status s, const std::string& message) {
+    result.status = s;
+    result.message = message;
+    uv.clear();
+    return result;
+  };
+  auto name = [](std::size_t i) { return "point " + std::to_string(i); };
+
+  // --- Input validation.
+  std::vector<IK::Point_3> p;
+  {
+    const auto x = gt.compute_x_3_object();
+    const auto y = gt.compute_y_3_object();
+    const auto z = gt.compute_z_3_object();
+    for (const auto& item : points) {
+      const Input_point& q = get(point_map, item);
+      p.emplace_back(CGAL::to_double(x(q)), CGAL::to_double(y(q)), CGAL::to_double(z(q)));
+    }
+  }
+  const std::size_t n = p.size();
+  if (n < 4)
+    return fail(Status::too_few_points, std::to_string(n) + " points given, at least 4 needed");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(p[i].x()) || !std::isfinite(p[i].y()) || !std::isfinite(p[i].z()))
+      return fail(Status::invalid_point, name(i) + " has a NaN or infinite coordinate");
+  {
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i)
+      order[i] = i;
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return p[a] < p[b] || (p[a] == p[b] && a < b); });
+    for (std::size_t k = 0; k + 1 < n; ++k)
+      if (p[order[k]] == p[order[k + 1]])
+        return fail(Status::duplicate_points,
+                    name(order[k]) + " and " + name(order[k + 1]) + " are equal");
+    bool collinear = true;
+    for (std::size_t i = 2; i < n && collinear; ++i)
+      collinear = CGAL::collinear(p[0], p[1], p[i]);
+    if (collinear)
+      return fail(Status::collinear_points, "all points lie on one line");
+  }
+  if (radius <= 0 && requested_k < 3)
+    return fail(Status::too_few_neighbours, "number_of_neighbours is " +
+                                                std::to_string(requested_k) +
+                                                ", at least 3 are needed");
+  const std::size_t k = std::min(requested_k, n - 1);
+
+  // --- Neighbourhoods: kd-tree over point indices.
+  typedef CGAL::Pointer_property_map<IK::Point_3>::type Index_map;
+  typedef CGAL::Search_traits_3<IK> Base_traits;
+  typedef CGAL::Search_traits_adapter<std::size_t, Index_map, Base_traits> Traits;
+  typedef CGAL::Distance_adapter<std::size_t, Index_map, CGAL::Euclidean_distance<Base_traits>>
+      Distance;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits, Distance> Search;
+  const Index_map index_map = CGAL::make_property_map(p);
+  std::vector<std::size_t> ids(n);
+  for (std::size_t i = 0; i < n; ++i)
+    ids[i] = i;
+  typename Search::Tree tree(ids.begin(), ids.end(), typename Search::Splitter(),
+                             Traits(index_map));
+  tree.build();
+  const Distance distance(index_map);
+  // The `count` nearest other points of p_i, sorted by (distance, index): deterministic.
+  auto nearest = [&](std::size_t i, std::size_t count, std::vector<std::size_t>& out) {
+    std::vector<std::pair<double, std::size_t>> sorted;
+    Search search(tree, p[i], unsigned(count + 1), 0, true, distance);
+    for (const auto& hit : search)
+      if (hit.first != i)
+        sorted.emplace_back(CGAL::squared_distance(p[i], p[hit.first]), hit.first);
+    std::sort(sorted.begin(), sorted.end());
+    if (sorted.size() > count)
+      sorted.resize(count);
+    out.clear();
+    for (const auto& e : sorted)
+      out.push_back(e.second);
+  };
+  std::vector<std::vector<std::size_t>> neighbors(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (radius > 0) {
+      std::vector<std::size_t> found;
+      CGAL::Fuzzy_sphere<Traits> ball(p[i], radius, 0., Traits(index_map));
+      tree.search(std::back_inserter(found), ball);
+      std::vector<std::pair<double, std::size_t>> sorted;
+      for (std::size_t j : found)
+        if (j != i)
+          sorted.emplace_back(CGAL::squared_distance(p[i], p[j]), j);
+      std::sort(sorted.begin(), sorted.end());
+      for (const auto& e : sorted)
+        neighbors[i].push_back(e.second);
+    } else {
+      nearest(i, k, neighbors[i]);
+    }
+    if (neighbors[i].size() < 3)
+      return fail(Status::too_few_neighbours,
+                  name(i) + " has " + std::to_string(neighbors[i].size()) +
+                      " neighbours within neighbor_radius, at least 3 needed");
+  }
+  // Symmetrized graph: connectivity and normal propagation.
+  std::vector<std::vector<std::size_t>> adjacency(neighbors);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j : neighbors[i])
+      adjacency[j].push_back(i);
+  for (auto& a : adjacency) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+  }
+  {
+    std::vector<char> reached(n, 0);
+    std::vector<std::size_t> stack{0};
+    reached[0] = 1;
+    std::size_t count = 1;
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      for (std::size_t j : adjacency[i])
+        if (!reached[j]) {
+          reached[j] = 1;
+          ++count;
+          stack.push_back(j);
+        }
+    }
+    if (count < n) {
+      std::size_t first = 0;
+      while (reached[first])
+        ++first;
+      return fail(Status::disconnected_neighbourhood_graph,
+                  "the neighbourhood graph is not connected: " + name(first) +
+                      " is not connected to point 0 (" + std::to_string(n - count) +
+                      " points unreached)");
+    }
+  }
+
+  // --- Local rings.
+  std::vector<internal::Meshless_local_ring> rings(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!internal::compute_local_ring(p, i, neighbors[i], rings[i]))
+      return fail(Status::degenerate_neighbourhood,
+                  "the neighbours of " + name(i) + " are collinear in its least-squares plane");
+
+  // --- Boundary loop and its parameters.
+  std::vector<std::array<double, 2>> boundary_uv;
+  std::vector<std::size_t> loop;
+  if (!given_loop.empty() || !given_uv.empty()) {
+    if (given_loop.size() < 3)
+      return fail(Status::invalid_boundary, "boundary_points has " +
+                                                std::to_string(given_loop.size()) +
+                                                " points, at least 3 needed");
+    std::vector<char> seen(n, 0);
+    for (std::size_t i : given_loop) {
+      if (i >= n)
+        return fail(Status::invalid_boundary, "boundary_points contains index " +
+                                                  std::to_string(i) + " >= " + std::to_string(n));
+      if (seen[i])
+        return fail(Status::invalid_boundary, "boundary_points repeats " + name(i));
+      seen[i] = 1;
+    }
+    if (!given_uv.empty() && given_uv.size() != given_loop.size())
+      return fail(Status::invalid_boundary,
+                  "boundary_parameters has " + std::to_string(given_uv.size()) +
+                      " entries, boundary_points " + std::to_string(given_loop.size()));
+    loop = given_loop;
+  } else {
+    double surface_area = 0;
+    const std::vector<std::vector<std::size_t>> loops =
+        internal::advancing_front_border_loops(p, surface_area);
+    if (loops.empty())
+      return fail(Status::boundary_not_found,
+                  "the surface reconstructed from the points has no border (a closed surface?); "
+                  "pass boundary_points");
+    // A disk-like surface has a border of length L with L^2 comparable to its area A (4 pi for a
+    // plane disk, 2 pi for a hemisphere); a closed surface with a gap in its sampling has a short
+    // border loop for its area.
+    double length = 0;
+    for (std::size_t k = 0; k < loops[0].size(); ++k)
+      length += std::sqrt(CGAL::to_double(
+          CGAL::squared_distance(p[loops[0][k]], p[loops[0][(k + 1) % loops[0].size()]])));
+    if (length * length < surface_area)
+      return fail(Status::boundary_not_found,
+                  "the longest border loop (" + std::to_string(loops[0].size()) +
+                      " points, length " + std::to_string(length) +
+                      ") is short for the area of the surface (" + std::to_string(surface_area) +
+                      "): a closed surface with a gap in its sampling? pass boundary_points");
+    // The longest loop is the boundary. Another loop of at least 5 points and a quarter of the
+    // boundary's is a hole or another component; smaller ones are gaps in the reconstruction
+    // (their points are interior).
+    const std::size_t longest = 0;
+    std::string others;
+    std::size_t candidates = 0;
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+      candidates += loops[l].size();
+      if (l != longest && loops[l].size() >= 5 && 4 * loops[l].size() >= loops[longest].size())
+        others += (others.empty() ? "" : ", ") + std::to_string(loops[l].size()) + " (from " +
+                  name(loops[l].front()) + ")";
+    }
+    if (!others.empty())
+      return fail(Status::boundary_not_found,
+                  "besides the boundary loop of " + std::to_string(loops[longest].size()) +
+                      " points there are border loops of " + others +
+                      " points: holes or several components? pass boundary_points");
+    loop = loops[longest];
+    result.number_of_other_boundary_candidates = candidates - loop.size();
+    // Orientation rule: the largest coordinate of the vector area is positive.
+    const std::array<double, 3> area = internal::vector_area(p, loop);
+    std::size_t largest = 0;
+    for (std::size_t c = 1; c < 3; ++c)
+      if (std::abs(area[c]) > std::abs(area[largest]))
+        largest = c;
+    if (area[largest] < 0)
+      std::reverse(loop.begin() + 1, loop.end());
+  }
+  result.boundary = loop;
+  if (!given_uv.empty()) {
+    for (const auto& q : given_uv) {
+      if (!std::isfinite(q.first) || !std::isfinite(q.second))
+        return fail(Status::invalid_boundary, "boundary_parameters has a non-finite entry");
+      boundary_uv.push_back({{q.first, q.second}});
+    }
+  } else {
+    boundary_uv = internal::place_boundary(p, loop, domain == Parameter_domain_border::square);
+  }
+
+  // --- Non-boundary points with an open ring (one-sided neighbourhoods, e.g. next to a sparser
+  // region) get rings from 2k, 4k, 8k nearest neighbours until the ring closes.
+  std::vector<char> on_boundary(n, 0);
+  for (std::size_t i : loop)
+    on_boundary[i] = 1;
+  {
+    std::vector<std::size_t> more;
+    internal::Meshless_local_ring enlarged;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (on_boundary[i] || rings[i].closed)
+        continue;
+      for (std::size_t count = 2 * neighbors[i].size();; count *= 2) {
+        nearest(i, std::min(count, n - 1), more);
+        if (internal::compute_local_ring(p, i, more, enlarged) && enlarged.closed) {
+          rings[i] = enlarged;
+          break;
+        }
+        if (count >= 8 * neighbors[i].size() || count >= n - 1)
+          break;
+      }
+    }
+  }
+
+  // --- Weights of the non-boundary points.
+  std::vector<std::vector<std::pair<std::size_t, double>>> rows(n);
+  std::vector<double> w;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (on_boundary[i])
+      continue;
+    const internal::Meshless_local_ring& r = rings[i];
+    const bool ring_weights = weights_kind == Meshless_weights::shape_preserving ||
+                              weights_kind == Meshless_weights::mean_value;
+    bool ok = false;
+    if (ring_weights && r.closed) {
+      ok = weights_kind == Meshless_weights::shape_preserving
+               ? internal::shape_preserving_weights(r.ring_coordinates, w)
+               : internal::mean_value_weights(r.ring_coordinates, w);
+      for (double x : w)
+        ok = ok && std::isfinite(x) && x > 0;
+      if (ok)
+        for (std::size_t a = 0; a < r.ring.size(); ++a)
+          rows[i].emplace_back(r.ring[a], w[a]);
+    }
+    if (ring_weights && !ok)
+      ++result.number_of_fallback_points;
+    if (!ok) {
+      // Distance weights on all neighbours; also the fallback of open rings and of ring weights
+      // that are not all finite and positive in floating point.
+      const double q = weights_kind == Meshless_weights::uniform            ? 0.
+                       : weights_kind == Meshless_weights::inverse_distance ? power
+                                                                            : 1.;
+      double sum = 0;
+      rows[i].clear();
+      for (std::size_t j : neighbors[i]) {
+        const double d = std::sqrt(CGAL::squared_distance(p[i], p[j]));
+        const double wij = q == 0 ? 1. : std::pow(d, -q);
+        rows[i].emplace_back(j, wij);
+        sum += wij;
+      }
+      for (auto& e : rows[i])
+        e.second /= sum;
+    }
+  }
+
+  // --- Every interior point must reach the boundary through positive weights.
+  {
+    std::vector<std::vector<std::size_t>> reverse(n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (const auto& e : rows[i])
+        if (e.second > 0)
+          reverse[e.first].push_back(i);
+    std::vector<char> reached(on_boundary);
+    std::vector<std::size_t> stack(loop);
+    while (!stack.empty()) {
+      const std::size_t j = stack.back();
+      stack.pop_back();
+      for (std::size_t i : reverse[j])
+        if (!reached[i]) {
+          reached[i] = 1;
+          stack.push_back(i);
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (!reached[i])
+        return fail(Status::disconnected_neighbourhood_graph,
+                    name(i) + " is not connected to the boundary through its neighbourhoods");
+  }
+
+  // --- The sparse system of the interior points.
+  std::vector<std::array<double, 2>> solution(n, {{0., 0.}});
+  for (std::size_t a = 0; a < loop.size(); ++a)
+    solution[loop[a]] = boundary_uv[a];
+  {
+    std::vector<std::size_t> unknown(n, internal::meshless_no_index);
+    std::size_t m = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!on_boundary[i])
+        unknown[i] = m++;
+    if (m > 0) {
+      typedef Eigen::SparseMatrix<double> Matrix;
+      std::vector<Eigen::Triplet<double>> triplets;
+      Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(m), 2);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (on_boundary[i])
+          continue;
+        const Eigen::Index row = Eigen::Index(unknown[i]);
+        triplets.emplace_back(row, row, 1.);
+        for (const auto& e : rows[i]) {
+          if (on_boundary[e.first]) {
+            rhs(row, 0) += e.second * solution[e.first][0];
+            rhs(row, 1) += e.second * solution[e.first][1];
+          } else {
+            triplets.emplace_back(row, Eigen::Index(unknown[e.first]), -e.second);
+          }
+        }
+      }
+      Matrix matrix(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+      matrix.setFromTriplets(triplets.begin(), triplets.end());
+      matrix.makeCompressed();
+      Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>> solver;
+      solver.analyzePattern(matrix);
+      solver.factorize(matrix);
+      if (solver.info() != Eigen::Success)
+        return fail(Status::singular_system,
+                    "sparse LU factorisation failed: " + solver.lastErrorMessage());
+      const Eigen::MatrixXd x = solver.solve(rhs);
+      if (solver.info() != Eigen::Success || !x.allFinite())
+        return fail(Status::singular_system, "sparse LU solve failed");
+      const double residual = (matrix * x - rhs).cwiseAbs().maxCoeff();
+      const double scale = std::max(1., rhs.cwiseAbs().maxCoeff());
+      if (!(residual <= 1e-8 * scale))
+        return fail(Status::singular_system,
+                    "the solution's residual " + std::to_string(residual) + " is too large");
+      for (std::size_t i = 0; i < n; ++i)
+        if (!on_boundary[i])
+          solution[i] = {{x(Eigen::Index(unknown[i]), 0), x(Eigen::Index(unknown[i]), 1)}};
+    }
+  }
+
+  // --- Quality: consistently oriented local planes, then flipped local triangles.
+  {
+    std::vector<int> sign(n, 0);
+    // Prim's maximum spanning tree on |n_i . n_j| over the symmetrized graph, from point 0.
+    std::priority_queue<std::pair<double, std::pair<std::size_t, std::size_t>>> queue;
+    sign[0] = 1;
+    auto push = [&](std::size_t i) {
+      for (std::size_t j : adjacency[i])
+        if (sign[j] == 0)
+          queue.push({std::abs(internal::dot(rings[i].normal, rings[j].normal)), {i, j}});
+    };
+    push(0);
+    while (!queue.empty()) {
+      const auto top = queue.top();
+      queue.pop();
+      const std::size_t i = top.second.first, j = top.second.second;
+      if (sign[j] != 0)
+        continue;
+      sign[j] = internal::dot(rings[i].normal, rings[j].normal) >= 0 ? sign[i] : -sign[i];
+      push(j);
+    }
+    const std::array<double, 3> area = internal::vector_area(p, loop);
+    double alignment = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      alignment += sign[i] * internal::dot(rings[i].normal, area);
+    if (alignment < 0)
+      for (int& s : sign)
+        s = -s;
+    double uv_area = 0;
+    for (std::size_t a = 0; a < boundary_uv.size(); ++a) {
+      const auto& b0 = boundary_uv[a];
+      const auto& b1 = boundary_uv[(a + 1) % boundary_uv.size()];
+      uv_area += b0[0] * b1[1] - b0[1] * b1[0];
+    }
+    const int uv_sign = uv_area >= 0 ? 1 : -1;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (on_boundary[i])
+        continue;
+      const internal::Meshless_local_ring& r = rings[i];
+      const std::size_t d = r.ring.size();
+      const std::size_t triangles = r.closed ? d : d - 1;
+      const IK::Point_2 ui(solution[i][0], solution[i][1]);
+      for (std::size_t a = 0; a < triangles; ++a) {
+        const auto& s0 = solution[r.ring[a]];
+        const auto& s1 = solution[r.ring[(a + 1) % d]];
+        const CGAL::Orientation o2 =
+            CGAL::orientation(ui, IK::Point_2(s0[0], s0[1]), IK::Point_2(s1[0], s1[1]));
+        ++result.number_of_local_triangles;
+        if (int(o2) != sign[i] * uv_sign)
+          ++result.number_of_flipped_local_triangles;
+      }
+    }
+  }
+
+  uv.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    uv.push_back(Point_2(solution[i][0], solution[i][1]));
+  return result;
+}
+
+} // namespace Data_dependent_triangulation
+} // namespace CGAL
+
+#endif

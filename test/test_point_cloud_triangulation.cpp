@@ -1,0 +1,191 @@
+// The triangulation of samples through their parameter points (triangulate_parameterized_points):
+// every sample a vertex, a disk, the parameter domain's orientation; bad input reported.
+#include "test_random.h"
+
+#include <CGAL/flip_border_chords.h>
+#include <CGAL/triangulate_parameterized_points.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_2.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <vector>
+
+namespace {
+
+namespace DDT = CGAL::Data_dependent_triangulation;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef DDT::Parameter_triangulation_status Status;
+
+struct Saddle_samples {
+  std::vector<K::Point_3> points;
+  std::vector<K::Point_2> uv;
+};
+
+Saddle_samples saddle(std::size_t n, std::uint64_t seed) {
+  Portable_rng rng(seed);
+  Saddle_samples s;
+  while (s.points.size() < n) {
+    const double x = rng.uniform(-1, 1), y = rng.uniform(-1, 1);
+    if (x * x + y * y > 1)
+      continue;
+    s.points.emplace_back(x, y, x * x - y * y);
+    s.uv.emplace_back(0.5 + 0.5 * x, 0.5 + 0.5 * y); // a similarity of (x, y)
+  }
+  return s;
+}
+
+double signed_area(const K::Point_2& a, const K::Point_2& b, const K::Point_2& c) {
+  return 0.5 * ((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()));
+}
+
+TEST(Point_cloud_triangulation, every_sample_is_a_vertex_of_a_disk) {
+  const Saddle_samples s = saddle(400, 11);
+  Mesh mesh;
+  const DDT::Parameter_triangulation_result r =
+      DDT::triangulate_parameterized_points(s.points, s.uv, mesh);
+  ASSERT_EQ(r.status, Status::success) << r.message;
+  ASSERT_EQ(mesh.number_of_vertices(), s.points.size());
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+    EXPECT_EQ(mesh.point(Mesh::Vertex_index(Mesh::size_type(i))), s.points[i]);
+
+  // The border found by the triangulation is the convex hull of the parameter points, computed
+  // independently, in the same cyclic order (counterclockwise).
+  std::vector<K::Point_2> hull;
+  CGAL::convex_hull_2(s.uv.begin(), s.uv.end(), std::back_inserter(hull));
+  ASSERT_EQ(r.border.size(), hull.size());
+  std::size_t start = 0;
+  while (start < hull.size() && hull[start] != s.uv[r.border[0]])
+    ++start;
+  ASSERT_LT(start, hull.size());
+  for (std::size_t k = 0; k < hull.size(); ++k)
+    EXPECT_EQ(s.uv[r.border[k]], hull[(start + k) % hull.size()]);
+
+  // Euler's formula for a triangulated polygon with h hull vertices: 2n - h - 2 triangles; one
+  // component, one border cycle: a disk.
+  const std::size_t n = s.points.size(), h = hull.size();
+  EXPECT_EQ(mesh.number_of_faces(), 2 * n - h - 2);
+  EXPECT_EQ(r.triangles.size(), mesh.number_of_faces());
+  EXPECT_EQ(CGAL::Polygon_mesh_processing::connected_components(
+                mesh, mesh.add_property_map<Mesh::Face_index, std::size_t>("f:c", 0).first),
+            1u);
+  std::size_t border_halfedges = 0;
+  for (Mesh::Halfedge_index hd : mesh.halfedges())
+    border_halfedges += mesh.is_border(hd) ? 1 : 0;
+  EXPECT_EQ(border_halfedges, h);
+  EXPECT_EQ(long(n) - long(mesh.number_of_edges()) + long(mesh.number_of_faces()), 1);
+
+  // The mesh keeps the parameter domain's orientation: every face is counterclockwise in uv.
+  for (Mesh::Face_index f : mesh.faces()) {
+    std::vector<std::size_t> v;
+    for (Mesh::Vertex_index w : vertices_around_face(mesh.halfedge(f), mesh))
+      v.push_back(std::size_t(w));
+    EXPECT_GT(signed_area(s.uv[v[0]], s.uv[v[1]], s.uv[v[2]]), 0);
+  }
+}
+
+TEST(Point_cloud_triangulation, cocircular_grid_gets_a_valid_triangulation) {
+  // A square grid: every cell is cocircular; all samples stay vertices, 2 (m-1)^2 triangles.
+  const std::size_t m = 12;
+  std::vector<K::Point_3> points;
+  std::vector<K::Point_2> uv;
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = 0; j < m; ++j) {
+      points.emplace_back(double(i), double(j), std::sin(double(i + j)));
+      uv.emplace_back(double(i) / (m - 1), double(j) / (m - 1));
+    }
+  Mesh mesh;
+  const auto r = DDT::triangulate_parameterized_points(points, uv, mesh);
+  ASSERT_EQ(r.status, Status::success) << r.message;
+  EXPECT_EQ(mesh.number_of_vertices(), m * m);
+  EXPECT_EQ(mesh.number_of_faces(), 2 * (m - 1) * (m - 1));
+  EXPECT_EQ(r.border.size(), 4 * (m - 1)); // collinear border points stay on the border
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
+}
+
+TEST(Point_cloud_triangulation, bad_input_is_named_and_leaves_the_mesh_empty) {
+  const Saddle_samples s = saddle(20, 3);
+  auto run = [](const std::vector<K::Point_3>& p, const std::vector<K::Point_2>& q) {
+    Mesh mesh;
+    const auto r = DDT::triangulate_parameterized_points(p, q, mesh);
+    if (r.status != Status::success) {
+      EXPECT_TRUE(CGAL::is_empty(mesh));
+      EXPECT_FALSE(r.message.empty());
+    }
+    return r;
+  };
+  std::vector<K::Point_2> uv = s.uv;
+  uv.pop_back();
+  EXPECT_EQ(run(s.points, uv).status, Status::size_mismatch);
+
+  uv = s.uv;
+  uv[7] = K::Point_2(std::numeric_limits<double>::quiet_NaN(), 0.5);
+  const auto nan = run(s.points, uv);
+  EXPECT_EQ(nan.status, Status::invalid_parameter);
+  EXPECT_NE(nan.message.find("7"), std::string::npos);
+
+  uv = s.uv;
+  uv[12] = uv[4];
+  const auto duplicate = run(s.points, uv);
+  EXPECT_EQ(duplicate.status, Status::duplicate_parameters);
+  EXPECT_NE(duplicate.message.find("4 and 12"), std::string::npos) << duplicate.message;
+
+  std::vector<K::Point_2> line;
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+    line.emplace_back(0.125 * double(i), 0.375 * double(i)); // exactly collinear
+  EXPECT_EQ(run(s.points, line).status, Status::collinear_parameters);
+
+  const std::vector<K::Point_3> two(s.points.begin(), s.points.begin() + 2);
+  const std::vector<K::Point_2> two_uv(s.uv.begin(), s.uv.begin() + 2);
+  EXPECT_EQ(run(two, two_uv).status, Status::too_few_points);
+}
+
+TEST(Point_cloud_triangulation, border_chords_are_swapped_away) {
+  // A hexagon around a centre, triangulated with the ear (b0, b1, b2): its edge b0-b2 joins two
+  // border vertices. The swap to b1-x removes it; the mesh stays a valid disk of the same size.
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> b;
+  for (int k = 0; k < 6; ++k)
+    b.push_back(
+        mesh.add_vertex(K::Point_3(std::cos(k * M_PI / 3), std::sin(k * M_PI / 3), 0.1 * k)));
+  const Mesh::Vertex_index x = mesh.add_vertex(K::Point_3(0, 0, 0.2));
+  mesh.add_face(b[0], b[1], b[2]);
+  mesh.add_face(b[0], b[2], x);
+  for (int k = 2; k < 6; ++k)
+    mesh.add_face(b[k], b[(k + 1) % 6], x);
+  auto chords = [&]() {
+    std::size_t count = 0;
+    for (Mesh::Edge_index e : mesh.edges()) {
+      const auto h = mesh.halfedge(e);
+      count +=
+          !mesh.is_border(e) && mesh.is_border(mesh.source(h)) && mesh.is_border(mesh.target(h))
+              ? 1
+              : 0;
+    }
+    return count;
+  };
+  ASSERT_EQ(chords(), 1u);
+  EXPECT_EQ(DDT::flip_border_chords(mesh), 0u);
+  EXPECT_EQ(chords(), 0u);
+  EXPECT_EQ(mesh.number_of_faces(), 6u);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
+  EXPECT_TRUE(CGAL::halfedge(b[1], x, mesh).second);
+
+  // A triangle alone is all chords-free border; a fan whose centre is on the border keeps its
+  // chords when every swap would create another one (a mesh with no interior vertex).
+  Mesh quad;
+  const auto p0 = quad.add_vertex(K::Point_3(0, 0, 0)), p1 = quad.add_vertex(K::Point_3(1, 0, 0)),
+             p2 = quad.add_vertex(K::Point_3(1, 1, 0)), p3 = quad.add_vertex(K::Point_3(0, 1, 0));
+  quad.add_face(p0, p1, p2);
+  quad.add_face(p0, p2, p3);
+  EXPECT_EQ(DDT::flip_border_chords(quad), 1u); // p0-p2 cannot go: p1-p3 is a chord too
+}
+
+} // namespace
