@@ -51,6 +51,27 @@ def wavy(s, t):  # [0,1]^2 -> a wavy height field
     return np.stack([s, t, 0.1 * np.sin(3 * math.pi * s) * np.cos(2 * math.pi * t)], axis=-1)
 
 
+def saddle_error(p):
+    return p[:, 2] - 0.5 * (p[:, 0] ** 2 - p[:, 1] ** 2)
+
+
+def cap_error(p):
+    return np.linalg.norm(p, axis=1) - 1
+
+
+def wigley_error(p):
+    x, z = p[:, 0], p[:, 2]
+    return p[:, 1] - (0.2 * (1 - x * x) * (1 - (z / 0.25) ** 2) + 0.02)
+
+
+def wavy_error(p):
+    return p[:, 2] - 0.1 * np.sin(3 * math.pi * p[:, 0]) * np.cos(2 * math.pi * p[:, 1])
+
+
+# Analytic error of a point: its offset from the true surface along the graph direction (the
+# radial distance for the cap), an upper bound of the distance that does not depend on a mesh.
+ERRORS = {"saddle": saddle_error, "cap": cap_error, "wigley": wigley_error, "wavy": wavy_error}
+
 SURFACES = {
     "saddle": (saddle, "disk"),
     "cap": (cap, "disk"),
@@ -105,6 +126,13 @@ def read_off_faces(path):
     return nv, faces
 
 
+def read_off_vertices(path):
+    with open(path) as f:
+        words = [w for line in f if not line.startswith("#") for w in line.split()]
+    nv = int(words[1])
+    return np.array(words[4:4 + 3 * nv], float).reshape(-1, 3)
+
+
 def is_disk(nv, faces):
     """Euler characteristic 1, one border cycle, one component, every vertex used."""
     edges = {}
@@ -140,8 +168,9 @@ def run_reconstruct(ddt, folder, name, points, extra, reference=None):
     write_xyz(cloud, points)
     report = os.path.join(folder, name + ".json")
     mesh = os.path.join(folder, name + "_mesh.off")
+    surface = os.path.join(folder, name + "_surface.off")
     command = [ddt, "reconstruct", "--input", cloud, "--report", report, "--mesh-out", mesh,
-               "--quiet"] + extra
+               "--surface-out", surface, "--quiet"] + extra
     if reference:
         command += ["--reference", reference]
     done = subprocess.run(command, capture_output=True, text=True)
@@ -152,6 +181,7 @@ def run_reconstruct(ddt, folder, name, points, extra, reference=None):
     nv, faces = read_off_faces(mesh)
     r["disk"] = is_disk(nv, faces)
     r["all_samples_vertices"] = nv == len(points)
+    r["surface_file"] = surface
     return r, ""
 
 
@@ -160,7 +190,7 @@ def fmt(x, digits=3):
         return "-"
     if isinstance(x, bool):
         return "yes" if x else "NO"
-    if isinstance(x, int):
+    if isinstance(x, (int, str)):
         return str(x)
     return "%.*g" % (digits, x)
 
@@ -183,7 +213,8 @@ def convergence(args, out, scratch, machine):
     rng = np.random.default_rng(20261212)
     header = ["surface", "noise", "samples", "disk", "all samples vertices", "swaps",
               "angle distortion (deg)", "rms sample distance", "max sample distance",
-              "rms distance to truth", "max distance to truth", "seconds"]
+              "rms distance to truth mesh", "rms analytic error", "max analytic error",
+              "seconds"]
     rows, series, failures = [], {}, []
     for surface, (f, domain) in SURFACES.items():
         truth = os.path.join(scratch, surface + "_truth.off")
@@ -198,16 +229,18 @@ def convergence(args, out, scratch, machine):
                 r, error = run_reconstruct(args.ddt, scratch, name, p, [], truth)
                 if r is None:
                     failures.append((surface, noise, n, error))
-                    rows.append([surface, noise, n, None, None, None, None, None, None, None,
-                                 None, None])
+                    rows.append([surface, noise, n] + [None] * (len(header) - 3))
                     continue
                 ref = r["reference"]["surface_to_reference"]
+                vertices = read_off_vertices(r["surface_file"])
+                error = np.abs(ERRORS[surface](vertices))
+                rms_error = float(np.sqrt(np.mean(error ** 2)))
                 rows.append([surface, noise, n, r["disk"], r["all_samples_vertices"],
                              r["triangulation"]["edge_swaps"]["swaps"],
                              r["mesh_parameterization"]["mean_angle_distortion_deg"],
-                             r["rms_distance"], r["max_distance"], ref["rms"], ref["max"],
-                             r["seconds"]["total"]])
-                series.setdefault((surface, noise), []).append((n, ref["rms"]))
+                             r["rms_distance"], r["max_distance"], ref["rms"], rms_error,
+                             float(error.max()), r["seconds"]["total"]])
+                series.setdefault((surface, noise), []).append((n, rms_error))
     rates = []
     for (surface, noise), pts in series.items():
         if len(pts) >= 2:
@@ -217,15 +250,20 @@ def convergence(args, out, scratch, machine):
             # error ~ h^p with h ~ n^(-1/2): p = -2 * slope
             rates.append([surface, noise, len(pts), -2 * slope])
     notes = ("`ddt reconstruct` with its defaults on irregular samples (uniform random "
-             "parameters) of each surface; the truth is a 201 x 201 grid mesh of the exact "
-             "surface. 'distance to truth': from the vertices of the sampled smooth surface to "
-             "the true mesh. Run %s on %s." % (machine["date"], machine["machine"]))
+             "parameters) of each surface, noise: uniform Gaussian of that standard deviation on "
+             "every coordinate. 'distance to truth mesh': from the vertices of the sampled smooth "
+             "surface (65 x 65) to a 201 x 201 grid mesh of the exact surface (limited by that "
+             "mesh's own error, about 1e-5 to 1e-4); 'analytic error': the offset of those "
+             "vertices from the exact surface along its graph direction (radially for the cap). "
+             "Run %s on %s." % (machine["date"], machine["machine"]))
+    failed = "".join("\n- %s, noise %g, %d samples: `%s`" % f for f in failures)
     write_table(os.path.join(out, "reconstruct_convergence"), header, rows,
-                "Reconstruction of synthetic surfaces", notes)
+                "Reconstruction of synthetic surfaces",
+                notes + ("\n\nRuns that failed (exit status 2):" + failed if failed else ""))
     write_table(os.path.join(out, "reconstruct_rates"),
                 ["surface", "noise", "densities", "observed order p (error ~ h^p)"], rates,
                 "Observed convergence order of the smooth surface to the truth",
-                "Least-squares slope of log(rms distance to truth) against log(h), "
+                "Least-squares slope of log(rms analytic error) against log(h), "
                 "h = n^(-1/2). " + notes)
     plot_convergence(series, os.path.join(out, "reconstruct_convergence.png"))
     return failures
@@ -242,7 +280,7 @@ def plot_convergence(series, path):
         ax.loglog(n, e, "o-" if noise == 0 else "s--",
                   label="%s%s" % (surface, "" if noise == 0 else ", noise %g" % noise))
     ax.set_xlabel("samples n")
-    ax.set_ylabel("rms distance of the smooth surface to the truth")
+    ax.set_ylabel("rms analytic error of the smooth surface")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
@@ -310,6 +348,7 @@ def main():
         parser.error("--ddt is required")
     out = os.path.join(args.out, "quick") if args.quick else args.out
     scratch = os.path.join(args.out, "tmp", "reconstruct_quick" if args.quick else "reconstruct")
+    os.makedirs(out, exist_ok=True)
     os.makedirs(scratch, exist_ok=True)
     machine = {"date": datetime.date.today().isoformat(),
                "machine": "%s, %d cores, %s" % (platform.processor() or platform.machine(),

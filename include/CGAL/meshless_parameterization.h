@@ -126,8 +126,8 @@ struct Meshless_parameterization_result {
   /// Indices of the boundary points in loop order (counterclockwise in uv for the automatic and the
   /// circle/square placements). Filled as soon as the loop is known, also if a later step fails.
   std::vector<std::size_t> boundary;
-  /// Automatic boundary only: the boundary candidates that are not on the loop (treated as interior
-  /// points).
+  /// Automatic boundary only: the points on the other (small) border loops of the reconstruction,
+  /// gaps that are not the boundary (treated as interior points).
   std::size_t number_of_other_boundary_candidates = 0;
   /// Non-boundary points that got inverse-distance (p = 1) weights on N_i instead of the requested
   /// ring weights: their local ring is still open with 8k neighbours (an open ring has no

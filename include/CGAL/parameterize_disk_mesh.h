@@ -162,12 +162,14 @@ inline const char* to_string(Mesh_parameterization_status status) {
 /// `compute_mesh_parameterization_distortion()`. A triangle that is degenerate in 3D or in uv
 /// makes the area distortion and the stretch infinite.
 struct Mesh_parameterization_distortion {
-  /// Mean and maximum over all triangle corners of |angle in uv - angle in 3D|, in degrees.
+  /// Mean over all triangle corners of |angle in uv - angle in 3D|, in degrees.
   double mean_angle_distortion_deg = 0;
+  /// Maximum over all triangle corners of |angle in uv - angle in 3D|, in degrees.
   double max_angle_distortion_deg = 0;
-  /// Mean (unweighted, over triangles) and maximum of |log((a_uv / a_3d) (A_3d / A_uv))|, a_ the
-  /// triangle areas and A_ the total areas: 0 for a uniform scaling.
+  /// Mean (unweighted, over triangles) of |log((a_uv / a_3d) (A_3d / A_uv))|, a_ the triangle
+  /// areas and A_ the total areas: 0 for a uniform scaling.
   double mean_area_distortion = 0;
+  /// Maximum over the triangles of |log((a_uv / a_3d) (A_3d / A_uv))|.
   double max_area_distortion = 0;
   /// Sander et al.'s L2 stretch of the map uv -> 3D, normalised by sqrt(A_uv / A_3d): 1 for a
   /// similarity, larger otherwise. (CGAL's undocumented `compute_L2_stretch()` measures vertex
@@ -181,6 +183,7 @@ struct Mesh_parameterization_distortion {
 /// \ingroup PkgDataDependentTriangulationPipeline
 /// What `parameterize_disk_mesh()` did.
 struct Mesh_parameterization_result {
+  /// `success` or what went wrong.
   Mesh_parameterization_status status = Mesh_parameterization_status::success;
   /// Why it failed (topology counts, CGAL's error text), empty on success.
   std::string message;

@@ -94,6 +94,7 @@ inline const char* to_string(Remesh_status status) {
 /// What `remesh_in_parameter_domain()` did. Areas are those of the lifted (spatial) triangles of
 /// the planar remesh (a quadrilateral counts as its two triangles).
 template <class Point_3> struct Remesh_result {
+  /// `success` or what went wrong.
   Remesh_status status = Remesh_status::success;
   /// Why it failed, empty on success.
   std::string message;
@@ -101,20 +102,31 @@ template <class Point_3> struct Remesh_result {
   /// `triangle_subdivision`; empty for `inscribed_triangle_subdivision`. What a tensor-product
   /// B-spline interpolation takes.
   std::vector<Point_3> grid;
-  std::size_t rows = 0, cols = 0;
+  /// The number of rows (v values) of `grid`.
+  std::size_t rows = 0;
+  /// The number of columns (u values) of `grid`.
+  std::size_t cols = 0;
   /// Planar vertices outside the uv domain by at most the tolerance, moved to the closest point
-  /// of the domain before lifting, and the largest such distance.
+  /// of the domain before lifting.
   std::size_t snapped_points = 0;
+  /// The largest distance of a snapped planar vertex to the uv domain.
   double max_snap_distance = 0;
-  /// max / min spatial triangle area, and the coefficient of variation (standard deviation /
-  /// mean), before and after the area-equalizing smoothing (equal when it does not run).
-  double area_ratio_before = 0, area_ratio_after = 0;
+  /// max / min spatial triangle area before the area-equalizing smoothing.
+  double area_ratio_before = 0;
+  /// max / min spatial triangle area after the smoothing (equal to before when it does not run).
+  double area_ratio_after = 0;
+  /// Coefficient of variation (standard deviation / mean) of the spatial triangle areas before
+  /// the smoothing.
+  double area_variation_before = 0;
+  /// Coefficient of variation of the spatial triangle areas after the smoothing.
+  double area_variation_after = 0;
   /// Degenerate (zero-area) uv triangles, left out of the point location.
   std::size_t degenerate_triangles = 0;
-  double area_variation_before = 0, area_variation_after = 0;
-  /// Smoothing moves made, and moves refused (they would flip or degenerate a planar triangle,
-  /// or leave the domain, even when halved four times).
-  std::size_t accepted_moves = 0, rejected_moves = 0;
+  /// Smoothing moves made.
+  std::size_t accepted_moves = 0;
+  /// Smoothing moves refused (they would flip or degenerate a planar triangle, or leave the
+  /// domain, even when halved four times).
+  std::size_t rejected_moves = 0;
 };
 
 namespace internal_np {

@@ -41,6 +41,7 @@ enum class Parameter_triangulation_status {
 /// \ingroup PkgDataDependentTriangulationPipeline
 /// The outcome of `triangulate_parameterized_points()`.
 struct Parameter_triangulation_result {
+  /// `success` or the first problem found.
   Parameter_triangulation_status status = Parameter_triangulation_status::success;
   /// Empty on success; otherwise names the problem and the indices of the offending samples.
   std::string message;

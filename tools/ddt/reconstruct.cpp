@@ -440,6 +440,15 @@ int reconstruct_command(const std::vector<std::string>& args) {
                           DDT::to_string(meshless.status) + "): " + meshless.message +
                           meshless_hint(meshless.status));
   stages.end();
+  // Folded local rings mean that the neighbourhoods do not see one sheet of surface (noise
+  // comparable to the sample spacing, or too few neighbours): say so, the result may be poor.
+  if (!o.quiet &&
+      100 * meshless.number_of_flipped_local_triangles > meshless.number_of_local_triangles)
+    std::cerr << "warning: the parameterization folds "
+              << meshless.number_of_flipped_local_triangles << " of "
+              << meshless.number_of_local_triangles
+              << " local triangles: is the noise comparable to the sample spacing? (smooth or "
+                 "thin out the samples, or raise --neighbours)\n";
   report.add(
       "meshless_parameterization",
       Json_object()
@@ -448,6 +457,7 @@ int reconstruct_command(const std::vector<std::string>& args) {
           .add("power", o.power)
           .add("border", o.border == DDT::Parameter_domain_border::square ? "square" : "circle")
           .add("boundary_points", meshless.boundary.size())
+          .add("local_triangles", meshless.number_of_local_triangles)
           .add("flipped_local_triangles", meshless.number_of_flipped_local_triangles));
 
   // (2) The samples triangulated through their parameter points.
@@ -614,7 +624,12 @@ int reconstruct_command(const std::vector<std::string>& args) {
         .add("rms_residual", fit.rms_residual)
         .add("max_residual", fit.max_residual);
   } else if (o.surface == Surface_kind::bspline_interpolation) {
-    bspline = DDT::interpolate_bspline_surface<K>(remeshed.grid, remeshed.rows, remeshed.cols);
+    // The remesh grid is stored by rows of equal v; the spline's first parameter is u.
+    std::vector<Point_3> by_u(remeshed.grid.size());
+    for (std::size_t j = 0; j < remeshed.rows; ++j)
+      for (std::size_t i = 0; i < remeshed.cols; ++i)
+        by_u[i * remeshed.rows + j] = remeshed.grid[j * remeshed.cols + i];
+    bspline = DDT::interpolate_bspline_surface<K>(by_u, remeshed.cols, remeshed.rows);
     surface_report.add("control_points_u", bspline->number_of_control_points_u())
         .add("control_points_v", bspline->number_of_control_points_v());
   }
