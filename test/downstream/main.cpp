@@ -15,15 +15,18 @@ namespace {
 
 int failures = 0;
 
-// Records and reports a failed expectation; main() returns non-zero if there was any.
-void check(bool condition, const char* what) {
+// Records and reports a failed expectation; main() returns non-zero if there was any (no
+// GoogleTest here: the consumer links the installed package only).
+void expect_true(bool condition, const char* expression, const char* what) {
   if (!condition) {
-    std::cerr << "FAILED: " << what << '\n';
+    std::cerr << "FAILED: " << what << " (" << expression << ")\n";
     ++failures;
   }
 }
 
 } // namespace
+
+#define DOWNSTREAM_EXPECT_TRUE(condition, what) expect_true((condition), #condition, what)
 
 int main() {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -36,7 +39,8 @@ int main() {
   const double v =
       CGAL::to_double(traits.compute_value_object()(p0, p1, p2, c, K::Point_2(1.0 / 3, 1.0 / 3)));
   std::cout << std::setprecision(17) << "value at centroid " << v << '\n';
-  check(std::abs(v - 1.0 / 9.0) <= 1e-12, "the spline of x^2 is 1/9 at the centroid"); // no NaN
+  DOWNSTREAM_EXPECT_TRUE(std::abs(v - 1.0 / 9.0) <= 1e-12,
+                         "the spline of x^2 is 1/9 at the centroid"); // no NaN
 
   // Inserted without flips in this order, the long diagonal (0,0)-(4,0) of the quadrilateral
   // (0,0) (2,-1) (4,0) (2,1) stays: (2,-1) is outside the hull when it comes and is joined to the
@@ -51,13 +55,15 @@ int main() {
     vertex[i++] = tr.insert(p);
   Triangulation::Face_handle f;
   int k;
-  check(tr.is_edge(vertex[0], vertex[1], f, k), "plain insertion keeps the long diagonal");
+  DOWNSTREAM_EXPECT_TRUE(tr.is_edge(vertex[0], vertex[1], f, k),
+                         "plain insertion keeps the long diagonal");
   CGAL::Data_dependent_triangulation::Delaunay_criterion_2<K> delaunay;
   const auto stats = CGAL::Data_dependent_triangulation::optimize_triangulation_2(tr, delaunay);
   std::cout << stats.number_of_swaps << " swap(s)\n";
-  check(stats.number_of_swaps == 1, "exactly one swap");
-  check(tr.is_valid(), "the optimized triangulation is valid");
-  check(tr.is_edge(vertex[2], vertex[3], f, k), "the short diagonal replaced the long one");
+  DOWNSTREAM_EXPECT_TRUE(stats.number_of_swaps == 1, "exactly one swap");
+  DOWNSTREAM_EXPECT_TRUE(tr.is_valid(), "the optimized triangulation is valid");
+  DOWNSTREAM_EXPECT_TRUE(tr.is_edge(vertex[2], vertex[3], f, k),
+                         "the short diagonal replaced the long one");
   if (failures == 0)
     std::cout << "ok\n";
   return failures == 0 ? 0 : 1;

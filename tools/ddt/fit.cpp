@@ -738,10 +738,7 @@ void finish(const Fit_options& o, const Sites& sites, const Fitted& fitted, Timi
     watch = Stopwatch();
     fitted.sample(sampled, o.subdivisions);
     timings.sampling = watch.seconds();
-    // probe first: CGAL's writer would add its own message on stderr for an unwritable path
-    if (!std::ofstream(o.mesh_out) ||
-        !CGAL::IO::write_polygon_mesh(o.mesh_out, sampled, CGAL::parameters::stream_precision(17)))
-      throw Input_error("cannot write " + o.mesh_out);
+    write_mesh(o.mesh_out, sampled);
     report.add("mesh_out", Json_object()
                                .add("file", o.mesh_out)
                                .add("subdivisions", o.subdivisions)
@@ -918,14 +915,14 @@ double scalar_mesh_energy(const Mesh& mesh, const Sites& sites,
       .thin_plate_energy();
 }
 
-namespace {
-
-std::vector<std::array<double, 3>> coordinates_of(const Sites& sites) {
+std::vector<std::array<double, 3>> coordinates_of(const std::vector<Point_3>& points) {
   std::vector<std::array<double, 3>> coordinates;
-  for (const Point_3& p : sites.points)
+  for (const Point_3& p : points)
     coordinates.push_back({{p.x(), p.y(), p.z()}});
   return coordinates;
 }
+
+namespace {
 
 void store(double value, double* s) { *s = value; }
 void store(const std::array<double, 3>& value, double* s) {
@@ -1029,7 +1026,7 @@ void fit_parametric_mesh(const Fit_options& o, const Sites& sites, const Mesh& m
                          const Optimization_report& optimization) {
   // Vector-valued data: the coordinates themselves, with the tangent-plane projector rows as
   // gradients, so that the spline reproduces the tangent planes given by the vertex normals.
-  fit_mesh(o, sites, mesh, triangulation, coordinates_of(sites), projectors,
+  fit_mesh(o, sites, mesh, triangulation, coordinates_of(sites.points), projectors,
            "vertex-normal projectors", std::nullopt, timings, optimization);
 }
 

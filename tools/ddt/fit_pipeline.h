@@ -5,6 +5,7 @@
 #ifndef DDT_TOOL_FIT_PIPELINE_H
 #define DDT_TOOL_FIT_PIPELINE_H
 
+#include "errors.h"
 #include "json_report.h"
 #include "triangles.h"
 
@@ -16,10 +17,12 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <array>
 #include <chrono>
 #include <cstddef>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -201,6 +204,18 @@ void fit_parametric_mesh(const Fit_options& o, const Sites& sites, const Mesh& m
                          const std::string& triangulation,
                          const std::vector<std::array<Vector_3, 3>>& projectors, Timings& timings,
                          const Optimization_report& optimization);
+
+/// The coordinates of the points as vector-valued data (by row).
+std::vector<std::array<double, 3>> coordinates_of(const std::vector<Point_3>& points);
+
+/// Writes a mesh (OFF, PLY or OBJ by extension) with full precision; an unwritable path is an
+/// Input_error naming it.
+template <class M> void write_mesh(const std::string& path, const M& mesh) {
+  // probe first: CGAL's writer would add its own message on stderr for an unwritable path
+  if (!std::ofstream(path) ||
+      !CGAL::IO::write_polygon_mesh(path, mesh, CGAL::parameters::stream_precision(17)))
+    throw Input_error("cannot write " + path);
+}
 
 /// The thin-plate energy of the planar spline on `tr` (gradients by row).
 double planar_energy(const Planar_triangulation& tr, const Sites& sites,

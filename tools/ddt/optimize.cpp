@@ -374,9 +374,7 @@ void optimize_mesh(const Fit_options& o, const Sites& sites) {
     };
     estimate();
     Rounds rounds(p, "vertex-normal projectors", true, timings);
-    std::vector<std::array<double, 3>> coordinates;
-    for (const Point_3& q : sites.points)
-      coordinates.push_back({{q.x(), q.y(), q.z()}});
+    const std::vector<std::array<double, 3>> coordinates = coordinates_of(sites.points);
     auto energy = [&]() { return parametric_mesh_energy(mesh, projectors); };
     run(rounds, Mesh_row_map<std::array<double, 3>>{&coordinates},
         Mesh_row_map<std::array<Vector_3, 3>>{&projectors}, energy, estimate);

@@ -334,13 +334,6 @@ private:
   double total_ = 0;
 };
 
-template <class M> void write_mesh(const std::string& path, const M& mesh) {
-  // probe first: CGAL's writer would add its own message on stderr for an unwritable path
-  if (!std::ofstream(path) ||
-      !CGAL::IO::write_polygon_mesh(path, mesh, CGAL::parameters::stream_precision(17)))
-    throw Input_error("cannot write " + path);
-}
-
 struct Distances {
   double rms = 0, max = 0;
 };
@@ -485,9 +478,7 @@ int reconstruct_command(const std::vector<std::string>& args) {
     double cost_before = 0, cost_after = 0;
     if (o.flips == Flip_criterion::energy) {
       vertex_normal_projectors(mesh, projectors);
-      std::vector<std::array<double, 3>> coordinates;
-      for (const Point_3& q : points)
-        coordinates.push_back({{q.x(), q.y(), q.z()}});
+      const std::vector<std::array<double, 3>> coordinates = coordinates_of(points);
       const Mesh_row_map<std::array<double, 3>> values{&coordinates};
       const Mesh_row_map<std::array<Vector_3, 3>> gradients{&projectors};
       DDT::Thin_plate_energy_criterion_3<K, decltype(values), decltype(gradients)> criterion(
@@ -642,9 +633,7 @@ int reconstruct_command(const std::vector<std::string>& args) {
     // whose gradients are the tangent-plane projectors of the vertex normals (as `ddt fit`
     // does for x,y,z data).
     vertex_normal_projectors(mesh, projectors);
-    std::vector<std::array<double, 3>> coordinates;
-    for (const Point_3& q : points)
-      coordinates.push_back({{q.x(), q.y(), q.z()}});
+    const std::vector<std::array<double, 3>> coordinates = coordinates_of(points);
     typedef DDT::Clough_tocher_interpolant_3<Mesh, Mesh_row_map<std::array<double, 3>>,
                                              Mesh_row_map<std::array<Vector_3, 3>>>
         Interpolant;
