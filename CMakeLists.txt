@@ -15,6 +15,8 @@ option(DDT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DDT_BUILD_TOOLS "Build the ddt command-line tool" ON)
 option(DDT_BUILD_EXAMPLES "Build the examples" ON)
 option(DDT_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# Cheaper cold builds (CI) at the price of recompiling a whole batch when one file changes.
+option(DDT_UNITY_BUILD "Compile ddt_tests and ddt in unity batches" OFF)
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   set(_ddt_have_benchmark ON)

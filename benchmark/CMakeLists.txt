@@ -8,3 +8,6 @@ foreach(source IN LISTS DDT_BENCHMARK_SOURCES)
   target_link_libraries(benchmark_${name} PRIVATE CGAL::Data_dependent_triangulation benchmark::benchmark)
   ddt_setup_target(benchmark_${name})
 endforeach()
+
+# The C++ side of the studies (benchmark/run_studies.py drives it; not a Google Benchmark).
+add_subdirectory(studies)

@@ -16,13 +16,17 @@ esac
 bash scripts/install_dependencies.sh
 
 ctest_args=(--output-on-failure -j2)
+# Unity batches (DDT_UNITY_BUILD) compile the CGAL instantiations that the test files (and the
+# ddt sources) share once per batch: ddt_tests took about a fifth less CPU time to compile in
+# Release from a cold cache (measured 2026-12-12 on the 2-core machine).
+common_args=(-DDDT_UNITY_BUILD=ON -DDDT_BUILD_TESTS=ON -DDDT_BUILD_TOOLS=ON)
 if ((sanitize)); then
   build=build-asan
   # Debug keeps CGAL's preconditions and assertions on (Release tests run without them); -O1 -g1
   # because CGAL-heavy test files take several times longer to compile at -O2 -g under ASan.
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" -DDDT_SANITIZE=ON \
     -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE \
-    -DDDT_BUILD_TESTS=ON -DDDT_BUILD_TOOLS=ON -DDDT_BUILD_EXAMPLES=OFF -DDDT_BUILD_BENCHMARKS=OFF
+    "${common_args[@]}" -DDDT_BUILD_EXAMPLES=OFF -DDDT_BUILD_BENCHMARKS=OFF
   export ASAN_OPTIONS=detect_leaks=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   if [[ -n "${DDT_SANITIZE_TEST_REGEX:-}" ]]; then
@@ -32,7 +36,7 @@ else
   build=build
   # Benchmarks are only compiled (to keep them from rotting); ctest never runs them.
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release \
-    -DDDT_BUILD_TESTS=ON -DDDT_BUILD_TOOLS=ON -DDDT_BUILD_EXAMPLES=ON -DDDT_BUILD_BENCHMARKS=ON
+    "${common_args[@]}" -DDDT_BUILD_EXAMPLES=ON -DDDT_BUILD_BENCHMARKS=ON
 fi
 
 cmake --build "$build" -j2

@@ -7,6 +7,10 @@ if(DDT_TEST_SOURCES)
   add_executable(ddt_tests ${DDT_TEST_SOURCES})
   target_link_libraries(ddt_tests PRIVATE CGAL::Data_dependent_triangulation GTest::gtest_main)
   target_precompile_headers(ddt_tests PRIVATE test_pch.h)
+  # DDT_UNITY_BUILD: the CGAL instantiations that test files share are generated and optimised
+  # once per batch instead of once per file. Four files per batch still gives two cores enough
+  # batches; each file keeps its helpers in a namespace of its own so that batches cannot clash.
+  set_target_properties(ddt_tests PROPERTIES UNITY_BUILD ${DDT_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 4)
   target_compile_definitions(ddt_tests PRIVATE DDT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   ddt_setup_target(ddt_tests)
 
@@ -55,4 +59,10 @@ if(TARGET ddt AND DDT_PEER_PYTHON)
       $<TARGET_FILE:ddt> ${PROJECT_SOURCE_DIR}/data/franke_100.csv
       ${CMAKE_CURRENT_BINARY_DIR}/cross_check_matplotlib)
   set_tests_properties(cross_check_matplotlib PROPERTIES SKIP_RETURN_CODE 77 LABELS peers)
+  # The Renka-Brown harness's CT with exact gradients (sets 2 and 5, F1..F10, matplotlib's
+  # diagonals in the cocircular cells): values, error figures and energy against matplotlib.
+  add_test(NAME cross_check_renka_brown
+    COMMAND ${DDT_PEER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/peers/cross_check_renka_brown.py
+      $<TARGET_FILE:ddt> ${CMAKE_CURRENT_BINARY_DIR}/cross_check_renka_brown)
+  set_tests_properties(cross_check_renka_brown PROPERTIES SKIP_RETURN_CODE 77 LABELS peers)
 endif()

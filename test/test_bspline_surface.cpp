@@ -13,7 +13,7 @@
 #include <limits>
 #include <vector>
 
-namespace {
+namespace bspline_surface_test {
 
 namespace DDT = CGAL::Data_dependent_triangulation;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -109,8 +109,6 @@ std::vector<Point_2> grid_parameters(std::size_t rows, std::size_t cols) {
 Point_3 smooth_truth(double u, double v) {
   return Point_3(u + 0.1 * v * v, v, 0.5 * std::sin(3 * u) * std::cos(2 * v) + 0.2 * u * v);
 }
-
-} // namespace
 
 TEST(Bspline_surface, basis_is_a_partition_of_unity_and_reproduces_cubics) {
   Portable_rng rng(1);
@@ -671,3 +669,5 @@ TEST(Bspline_surface, other_kernels) {
   fit_sc.surface.sample(mesh, 4, 4);
   EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
 }
+
+} // namespace bspline_surface_test

@@ -45,7 +45,7 @@
 #include <utility>
 #include <vector>
 
-namespace {
+namespace clough_tocher_interpolant_test {
 
 namespace DDT = CGAL::Data_dependent_triangulation;
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -1923,4 +1923,4 @@ TEST(CloughTocherInterpolant3Sample, ScalarSampleWritesValuesAtPointsOfTheFaces)
   }
 }
 
-} // namespace
+} // namespace clough_tocher_interpolant_test

@@ -51,7 +51,7 @@
 #include <type_traits>
 #include <vector>
 
-namespace {
+namespace clough_tocher_spline_traits_test {
 
 namespace DDT = CGAL::Data_dependent_triangulation;
 typedef CGAL::Simple_cartesian<double> SC;
@@ -2005,4 +2005,4 @@ TEST(CloughTocherAccuracyEpeck, SpatialEnergyIsCorrectlyRoundedAndOrderIndepende
     }
 }
 
-} // namespace
+} // namespace clough_tocher_spline_traits_test

@@ -34,7 +34,7 @@
 #include <type_traits>
 #include <utility>
 
-namespace {
+namespace compare_swap_energy_test {
 
 namespace DDT = CGAL::Data_dependent_triangulation;
 typedef CGAL::Simple_cartesian<double> SC;
@@ -1009,4 +1009,4 @@ TEST(CompareSwapEnergy3, VectorValuedData) {
   }
 }
 
-} // namespace
+} // namespace compare_swap_energy_test

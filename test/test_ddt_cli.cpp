@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace ddt_cli_test {
 
 namespace fs = std::filesystem;
 using namespace ddt_test;
@@ -927,4 +927,4 @@ TEST_F(DdtCli, OptimizeBadInputGivesExitStatus2) {
   EXPECT_EQ(report(path("l3.json")).get<std::string>("mode"), "surface");
 }
 
-} // namespace
+} // namespace ddt_cli_test

@@ -26,7 +26,7 @@
 #include <map>
 #include <vector>
 
-namespace {
+namespace discrete_curvature_criterion_test {
 
 namespace DDT = CGAL::Data_dependent_triangulation;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
@@ -543,4 +543,4 @@ TEST(Discrete_curvature_criterion_3, other_costs_on_the_cylinder) {
     check_cylinder<Epick>(cost, 12, 8, 0);
 }
 
-} // namespace
+} // namespace discrete_curvature_criterion_test

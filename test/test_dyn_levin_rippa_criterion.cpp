@@ -39,7 +39,7 @@
 #include <utility>
 #include <vector>
 
-namespace {
+namespace dyn_levin_rippa_criterion_test {
 
 namespace DDT = CGAL::Data_dependent_triangulation;
 typedef CGAL::Simple_cartesian<double> SC;
@@ -778,4 +778,4 @@ TEST(Dyn_levin_rippa_criterion, abn_and_jnd_align_edges_with_a_ridge) {
     }
 }
 
-} // namespace
+} // namespace dyn_levin_rippa_criterion_test

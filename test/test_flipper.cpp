@@ -47,7 +47,7 @@
 #include <utility>
 #include <vector>
 
-namespace {
+namespace flipper_test {
 
 namespace DDT = CGAL::Data_dependent_triangulation;
 typedef CGAL::Simple_cartesian<double> SC;
@@ -884,4 +884,4 @@ TEST(Flipper_3, degenerate_and_duplicate_edge_swaps_are_rejected) {
   EXPECT_TRUE(CGAL::halfedge(p1, apex, fan).second);
 }
 
-} // namespace
+} // namespace flipper_test

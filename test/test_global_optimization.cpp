@@ -45,7 +45,7 @@
 #include <utility>
 #include <vector>
 
-namespace {
+namespace global_optimization_test {
 
 namespace DDT = CGAL::Data_dependent_triangulation;
 
@@ -657,4 +657,4 @@ TEST(Anneal_triangulation, zero_temperature_and_small_inputs) {
   EXPECT_EQ(edges_of(quadrilateral), edges_of(quadrilateral_global));
 }
 
-} // namespace
+} // namespace global_optimization_test

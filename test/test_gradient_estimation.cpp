@@ -37,7 +37,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace gradient_estimation_test {
 
 namespace DDT = CGAL::Data_dependent_triangulation;
 typedef CGAL::Simple_cartesian<double> SC;
@@ -664,4 +664,4 @@ TEST(GradientTangentPlane, DegenerateNeighbourhoods) {
   }
 }
 
-} // namespace
+} // namespace gradient_estimation_test

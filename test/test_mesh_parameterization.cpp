@@ -26,7 +26,7 @@
 
 namespace DDT = CGAL::Data_dependent_triangulation;
 
-namespace {
+namespace mesh_parameterization_test {
 
 typedef CGAL::Epick K;
 typedef K::Point_2 Point_2;
@@ -139,8 +139,6 @@ std::size_t faces_of_degree(const Mesh& m, std::size_t degree) {
       ++count;
   return count;
 }
-
-} // namespace
 
 TEST(Mesh_parameterization, method_names_round_trip) {
   for (auto m : all_methods) {
@@ -685,3 +683,5 @@ TEST(Parameter_domain_remeshing, simple_cartesian_kernel) {
     EXPECT_LT(best, 1e-12);
   }
 }
+
+} // namespace mesh_parameterization_test

@@ -25,7 +25,7 @@
 #include <utility>
 #include <vector>
 
-namespace {
+namespace meshless_parameterization_test {
 
 namespace DDT = CGAL::Data_dependent_triangulation;
 typedef CGAL::Simple_cartesian<double> SC;
@@ -614,4 +614,4 @@ TEST(Meshless_parameterization, nefertiti_vertices) {
   }
 }
 
-} // namespace
+} // namespace meshless_parameterization_test

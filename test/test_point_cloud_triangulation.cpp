@@ -17,7 +17,7 @@
 #include <set>
 #include <vector>
 
-namespace {
+namespace point_cloud_triangulation_test {
 
 namespace DDT = CGAL::Data_dependent_triangulation;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -188,4 +188,4 @@ TEST(Point_cloud_triangulation, border_chords_are_swapped_away) {
   EXPECT_EQ(DDT::flip_border_chords(quad), 1u); // p0-p2 cannot go: p1-p3 is a chord too
 }
 
-} // namespace
+} // namespace point_cloud_triangulation_test

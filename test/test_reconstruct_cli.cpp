@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace reconstruct_cli_test {
 
 using namespace ddt_test;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -255,4 +255,4 @@ TEST_F(Reconstruct_cli, bad_input_exits_with_status_2_and_names_the_problem) {
                "expected .off, .ply or .obj");
 }
 
-} // namespace
+} // namespace reconstruct_cli_test

@@ -78,7 +78,7 @@ std::size_t flip_border_chords(TriangleMesh& mesh,
       const auto pa = get(vpm, a), pb = get(vpm, b), pc = get(vpm, c), pd = get(vpm, d);
       // h is (a, b) in the face (a, b, c): the faces are (a, b, c) and (b, a, d)
       const bool valid = c != d && !(on_border(c) && on_border(d)) &&
-                         !CGAL::halfedge(c, d, mesh).second && !collinear(pa, pd, pc) &&
+                         !halfedge(c, d, mesh).second && !collinear(pa, pd, pc) &&
                          !collinear(pb, pc, pd) && keeps_orientation(pa, pb, pc, pd);
       if (!valid) {
         ++left;

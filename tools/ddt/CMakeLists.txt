@@ -8,5 +8,8 @@ endif()
 add_executable(ddt ${DDT_TOOL_SOURCES})
 target_link_libraries(ddt PRIVATE CGAL::Data_dependent_triangulation)
 target_precompile_headers(ddt PRIVATE ddt_pch.h)
+# DDT_UNITY_BUILD: fit, main and optimize share one translation unit (and their instantiations);
+# reconstruct, the most expensive file, compiles in parallel on its own.
+set_target_properties(ddt PROPERTIES UNITY_BUILD ${DDT_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 3)
 set_target_properties(ddt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 ddt_setup_target(ddt)

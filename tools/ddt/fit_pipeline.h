@@ -7,6 +7,7 @@
 
 #include "errors.h"
 #include "json_report.h"
+#include "stopwatch.h"
 #include "triangles.h"
 
 #include <CGAL/Constrained_triangulation_face_base_2.h>
@@ -20,7 +21,6 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <array>
-#include <chrono>
 #include <cstddef>
 #include <fstream>
 #include <optional>
@@ -133,16 +133,6 @@ struct Sites {
 
 /// Reads the sites and checks them against the options (mode, gradients, criterion, ...).
 Sites read_sites(const Fit_options& o);
-
-class Stopwatch {
-public:
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
-private:
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
 
 struct Timings {
   double triangulation = 0, gradients = 0, optimization = 0, energy = 0, evaluation = 0,

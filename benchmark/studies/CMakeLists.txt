@@ -1,0 +1,20 @@
+# ddt_study: the C++ side of benchmark/run_studies.py. It reuses the ddt tool's CSV and JSON
+# readers and writers (header-only, in tools/ddt).
+add_executable(ddt_study ddt_study.cpp study_accuracy.cpp study_robustness.cpp
+  study_performance.cpp)
+target_include_directories(ddt_study PRIVATE ${PROJECT_SOURCE_DIR}/tools/ddt)
+target_link_libraries(ddt_study PRIVATE CGAL::Data_dependent_triangulation)
+target_precompile_headers(ddt_study PRIVATE study_pch.h)
+set_target_properties(ddt_study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+ddt_setup_target(ddt_study)
+
+# The quick mode of the studies as a smoke test (not a timing test): it fails when a study
+# crashes or one of the driver's checks fails; 77 = numpy or matplotlib absent (skipped).
+if(DDT_BUILD_TESTS AND TARGET ddt AND DDT_PEER_PYTHON)
+  add_test(NAME studies_quick
+    COMMAND ${DDT_PEER_PYTHON} ${PROJECT_SOURCE_DIR}/benchmark/run_studies.py --quick
+      --out ${CMAKE_BINARY_DIR}/study-quick --study-exe $<TARGET_FILE:ddt_study>
+      --ddt $<TARGET_FILE:ddt>)
+  set_tests_properties(studies_quick PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS studies
+    ENVIRONMENT MPLBACKEND=Agg)
+endif()

@@ -1,0 +1,320 @@
+// `ddt_study accuracy`: every configuration of the Renka-Brown harness on one data set (nodes with
+// values and exact gradients of one test function), evaluated at the driver's query points.
+// The driver computes the errors, the same way for ours and for the peers.
+//
+// Configurations (the row names):
+//   "PL Delaunay", "PL DDT <cost>-<aggregation>"   piecewise linear on Delaunay and on each
+//       Dyn-Levin-Rippa data-dependent triangulation (from Delaunay, values only);
+//   "CT Delaunay <g>", "CT DDT-energy <g>"          the Clough-Tocher spline on Delaunay and on the
+//       thin-plate energy DDT (from Delaunay), g = exact, local, global-energy, global-curvature;
+//       estimated gradients are re-estimated on the optimized triangulation and the flips repeated,
+//       at most 3 flip passes;
+//   "Sibson CGAL <g>"                               CGAL's Sibson C1 natural-neighbour interpolant,
+//       g = exact or sibson-gradient-fitting (CGAL's sibson_gradient_fitting_nn_2; where a natural
+//       neighbour on the hull has no fitted gradient, Sibson's C0 value, counted in the status).
+// No extrapolation: a query outside the convex hull gets 'nan' (the driver moves grid points
+// outside the hull to the hull, for every method alike).
+#include "study_common.h"
+
+#include <CGAL/Clough_tocher_interpolant_2.h>
+#include <CGAL/Data_dependent_triangulation/Dyn_levin_rippa_criterion_2.h>
+#include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_2.h>
+#include <CGAL/Data_dependent_triangulation/optimize_with_reestimation.h>
+#include <CGAL/Interpolation_gradient_fitting_traits_2.h>
+#include <CGAL/estimate_vertex_gradients.h>
+#include <CGAL/interpolation_functions.h>
+#include <CGAL/natural_neighbor_coordinates_2.h>
+#include <CGAL/optimize_triangulation_2.h>
+#include <CGAL/sibson_gradient_fitting.h>
+
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <limits>
+
+namespace ddt_study {
+namespace {
+
+namespace DDT = CGAL::Data_dependent_triangulation;
+typedef Planar_types<Epick> Types;
+typedef Types::Delaunay Delaunay;
+typedef Types::Triangulation Triangulation;
+typedef Types::Vertex_handle Vertex_handle;
+typedef Types::Point Point;
+typedef Types::Vector Vector;
+typedef Triangulation::Face_handle Face_handle;
+
+const double nan = std::numeric_limits<double>::quiet_NaN();
+
+/// One configuration's result.
+struct Row {
+  Row(std::string name, std::string interpolant, std::string triangulation, std::string criterion,
+      std::string aggregation, std::string gradients)
+      : name(std::move(name)), interpolant(std::move(interpolant)),
+        triangulation(std::move(triangulation)), criterion(std::move(criterion)),
+        aggregation(std::move(aggregation)), gradients(std::move(gradients)) {}
+  std::string name, interpolant, triangulation, criterion, aggregation, gradients;
+  double energy = nan;
+  std::size_t swaps = 0, rounds = 0;
+  double seconds = 0;
+  std::string status = "ok";
+  std::vector<double> values;
+  std::vector<std::array<double, 4>> faces; // i, j, k, energy (CT rows)
+};
+
+/// The data every configuration reads.
+struct Problem {
+  Samples samples;
+  std::vector<Point> queries;
+  Delaunay delaunay;
+};
+
+/// The piecewise linear interpolant at the queries.
+std::vector<double> linear_values(const Triangulation& tr, const Problem& p) {
+  std::vector<double> s;
+  Face_handle hint;
+  for (const Point& q : p.queries)
+    s.push_back(linear_value(tr, p.samples.f, q, hint));
+  return s;
+}
+
+typedef Row_gradient_map<Vertex_handle, Vector> Gradient_output;
+
+/// The gradients named `mode` on `tr`; returns the estimator's status name.
+std::string gradients_on(const Triangulation& tr, const Problem& p, const std::string& mode,
+                         std::vector<Vector>& g) {
+  if (mode == "exact") {
+    g = Types::exact_gradients(p.samples);
+    return "ok";
+  }
+  g.assign(p.samples.points.size(), Vector(0, 0));
+  const auto values = Types::value_map(p.samples.f);
+  const Gradient_output out{&g};
+  DDT::Gradient_estimation_status status = DDT::Gradient_estimation_status::ok;
+  if (mode == "local")
+    status = DDT::estimate_gradients_local_fit(tr, values, out);
+  else if (mode == "global-energy")
+    status = DDT::estimate_gradients_global_energy(tr, values, out);
+  else
+    status = DDT::estimate_gradients_minimum_curvature(tr, values, out);
+  return DDT::to_string(status);
+}
+
+void run_linear(const Problem& p, Row& row, const DDT::Dyn_levin_rippa_cost* cost,
+                DDT::Aggregation aggregation) {
+  Triangulation tr(p.delaunay);
+  if (cost) {
+    const auto values = Types::value_map(p.samples.f);
+    DDT::Dyn_levin_rippa_criterion_2<Epick, decltype(values)> criterion(values, *cost,
+                                                                        aggregation);
+    const DDT::Flip_statistics s = DDT::optimize_triangulation_2(tr, criterion);
+    row.swaps = s.number_of_swaps;
+    row.rounds = 1;
+  }
+  row.values = linear_values(tr, p);
+}
+
+void run_clough_tocher(const Problem& p, Row& row, const std::string& gradients, bool optimize) {
+  Triangulation tr(p.delaunay);
+  std::vector<Vector> g;
+  row.status = gradients_on(tr, p, gradients, g);
+  const auto values = Types::value_map(p.samples.f);
+  const auto gradient_map = Types::gradient_map(g);
+  if (optimize) {
+    DDT::Thin_plate_energy_criterion_2<Epick, decltype(values), decltype(gradient_map)> criterion(
+        values, gradient_map);
+    const std::vector<DDT::Flip_statistics> rounds = DDT::optimize_with_reestimation(
+        [&]() { return DDT::optimize_triangulation_2(tr, criterion); },
+        [&]() {
+          row.status = gradients_on(tr, p, gradients, g);
+          return true;
+        },
+        gradients == "exact" ? 1 : 3);
+    for (const DDT::Flip_statistics& s : rounds)
+      row.swaps += s.number_of_swaps;
+    row.rounds = rounds.size();
+  }
+  const DDT::Clough_tocher_interpolant_2<Triangulation, decltype(values), decltype(gradient_map)>
+      spline(tr, values, gradient_map);
+  row.energy = spline.thin_plate_energy();
+  Face_handle hint;
+  for (const Point& q : p.queries) {
+    const std::optional<double> s = spline.value(q, hint);
+    row.values.push_back(s ? *s : nan);
+  }
+  DDT::Clough_tocher_spline_traits_2<Epick> traits;
+  for (Face_handle f : tr.finite_face_handles())
+    row.faces.push_back(
+        {{double(f->vertex(0)->info()), double(f->vertex(1)->info()),
+          double(f->vertex(2)->info()),
+          traits.compute_thin_plate_energy_object()(f->vertex(0)->point(), f->vertex(1)->point(),
+                                                    f->vertex(2)->point(),
+                                                    spline.coefficients(f))}});
+}
+
+void run_sibson(const Problem& p, Row& row, bool fitted_gradients) {
+  typedef CGAL::Interpolation_gradient_fitting_traits_2<Epick> Traits;
+  typedef std::map<Point, double, Epick::Less_xy_2> Value_map;
+  typedef std::map<Point, Vector, Epick::Less_xy_2> Gradient_map;
+  Value_map values;
+  Gradient_map gradients;
+  for (Vertex_handle v : p.delaunay.finite_vertex_handles())
+    values.emplace(v->point(), p.samples.f[v->info()]);
+  const CGAL::Data_access<Value_map> value_access(values);
+  if (fitted_gradients)
+    CGAL::sibson_gradient_fitting_nn_2(p.delaunay, std::inserter(gradients, gradients.begin()),
+                                       value_access, Traits());
+  else
+    for (Vertex_handle v : p.delaunay.finite_vertex_handles())
+      gradients.emplace(v->point(),
+                        Vector(p.samples.fx[v->info()], p.samples.fy[v->info()]));
+  // sibson_gradient_fitting_nn_2 writes no gradient for hull vertices (their natural-neighbour
+  // region is unbounded), so queries with such a neighbour get no C1 value: they get CGAL's
+  // Sibson C0 (linear_interpolation) value instead, and the status counts them.
+  const CGAL::Data_access<Gradient_map> gradient_access(gradients);
+  std::size_t fallbacks = 0;
+  std::vector<std::pair<Point, double>> coordinates;
+  for (const Point& q : p.queries) {
+    coordinates.clear();
+    const auto nn = CGAL::natural_neighbor_coordinates_2(p.delaunay, q,
+                                                         std::back_inserter(coordinates));
+    double s = nan;
+    if (nn.third) {
+      const std::pair<double, bool> r = CGAL::sibson_c1_interpolation(
+          coordinates.begin(), coordinates.end(), nn.second, q, value_access, gradient_access,
+          Traits());
+      if (r.second) {
+        s = r.first;
+      } else {
+        ++fallbacks;
+        s = CGAL::linear_interpolation(coordinates.begin(), coordinates.end(), nn.second,
+                                       value_access);
+      }
+    }
+    row.values.push_back(s);
+  }
+  if (fallbacks)
+    row.status = std::to_string(fallbacks) + " queries with Sibson's C0 value (a natural " +
+                 "neighbour on the hull has no fitted gradient)";
+}
+
+/// Every configuration, in table order, with what it runs.
+std::vector<std::pair<Row, std::function<void(const Problem&, Row&)>>> configurations() {
+  std::vector<std::pair<Row, std::function<void(const Problem&, Row&)>>> c;
+  auto add = [&](Row row, std::function<void(const Problem&, Row&)> run) {
+    c.emplace_back(std::move(row), std::move(run));
+  };
+  add(Row{"PL Delaunay", "piecewise linear", "Delaunay", "-", "-", "-"},
+      [](const Problem& p, Row& r) { run_linear(p, r, nullptr, DDT::Aggregation::l1); });
+  const std::pair<const char*, DDT::Dyn_levin_rippa_cost> costs[] = {
+      {"abn", DDT::Dyn_levin_rippa_cost::angle_between_normals},
+      {"jnd", DDT::Dyn_levin_rippa_cost::jump_in_normal_derivatives},
+      {"dlp", DDT::Dyn_levin_rippa_cost::deviation_from_linear_polynomials},
+      {"sco", DDT::Dyn_levin_rippa_cost::smoothness_of_contours}};
+  const std::pair<const char*, DDT::Aggregation> aggregations[] = {
+      {"l1", DDT::Aggregation::l1},
+      {"l2", DDT::Aggregation::l2},
+      {"minimax", DDT::Aggregation::minimax}};
+  for (const auto& [cost_name, cost] : costs)
+    for (const auto& [aggregation_name, aggregation] : aggregations)
+      add(Row{std::string("PL DDT ") + cost_name + "-" + aggregation_name, "piecewise linear",
+           "DDT (Dyn-Levin-Rippa)", cost_name, aggregation_name, "-"},
+          [cost = cost, aggregation = aggregation](const Problem& p, Row& r) {
+            run_linear(p, r, &cost, aggregation);
+          });
+  for (const bool optimize : {false, true})
+    for (const char* g : {"exact", "local", "global-energy", "global-curvature"})
+      add(Row{std::string(optimize ? "CT DDT-energy " : "CT Delaunay ") + g, "Clough-Tocher",
+           optimize ? "DDT (thin-plate energy)" : "Delaunay", optimize ? "energy" : "-", "-", g},
+          [g = std::string(g), optimize](const Problem& p, Row& r) {
+            run_clough_tocher(p, r, g, optimize);
+          });
+  for (const bool fitted : {false, true})
+    add(Row{std::string("Sibson CGAL ") + (fitted ? "sibson-gradient-fitting" : "exact"),
+         "Sibson C1 (CGAL)", "Delaunay", "-", "-",
+         fitted ? "sibson-gradient-fitting" : "exact"},
+        [fitted](const Problem& p, Row& r) { run_sibson(p, r, fitted); });
+  return c;
+}
+
+std::string slug(const std::string& name) {
+  std::string s = name;
+  for (char& c : s)
+    if (c == ' ')
+      c = '_';
+  return s;
+}
+
+void write_rows(const std::string& path, const std::vector<Row>& rows) {
+  std::ofstream out(path);
+  if (!out)
+    throw Input_error("cannot write " + path);
+  out << "row,interpolant,triangulation,criterion,aggregation,gradients,energy,swaps,rounds,"
+         "seconds,status\n";
+  for (const Row& r : rows)
+    out << r.name << ',' << r.interpolant << ',' << r.triangulation << ',' << r.criterion << ','
+        << r.aggregation << ',' << r.gradients << ',' << ddt::format_double(r.energy) << ','
+        << r.swaps << ',' << r.rounds << ',' << ddt::format_double(r.seconds) << ",\"" << r.status
+        << "\"\n";
+  if (!out)
+    throw Input_error("cannot write " + path + ": write failed");
+}
+
+void write_values(const std::string& path, const std::vector<Row>& rows, std::size_t queries) {
+  std::vector<std::string> columns{"query"};
+  for (const Row& r : rows)
+    columns.push_back(r.name);
+  ddt::Csv_writer out(path, columns);
+  std::vector<double> line(columns.size());
+  for (std::size_t q = 0; q < queries; ++q) {
+    line[0] = double(q);
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      line[i + 1] = rows[i].values[q];
+    out.write_row(line);
+  }
+  out.close();
+}
+
+void write_faces(const std::string& prefix, const Row& row) {
+  ddt::Csv_writer out(prefix + slug(row.name) + ".csv", {"i", "j", "k", "energy"});
+  for (const std::array<double, 4>& f : row.faces)
+    out.write_row({f.begin(), f.end()});
+  out.close();
+}
+
+} // namespace
+
+int run_accuracy(const std::vector<std::string>& args) {
+  const Options o(args,
+                  {"--nodes", "--queries", "--rows-out", "--values-out", "--faces-out", "--only"});
+  Problem p;
+  p.samples = read_samples(o.get("--nodes"), {"x", "y", "f", "fx", "fy"});
+  for (const auto& q : read_samples(o.get("--queries"), {"x", "y"}).points)
+    p.queries.emplace_back(q[0], q[1]);
+  Types::delaunay(p.samples, p.delaunay);
+  if (p.delaunay.number_of_vertices() != p.samples.points.size())
+    throw Input_error(o.get("--nodes") + ": duplicate sites (the harness needs distinct nodes)");
+  if (p.delaunay.dimension() < 2)
+    throw Input_error(o.get("--nodes") + ": all nodes are collinear");
+
+  std::vector<Row> rows;
+  for (auto& [row, run] : configurations()) {
+    if (o.has("--only") && row.name != o.get("--only"))
+      continue;
+    const Stopwatch watch;
+    run(p, row);
+    row.seconds = watch.seconds();
+    rows.push_back(std::move(row));
+  }
+  if (rows.empty())
+    throw Input_error("--only " + o.get("--only") + ": no such configuration");
+  write_rows(o.get("--rows-out"), rows);
+  write_values(o.get("--values-out"), rows, p.queries.size());
+  if (o.has("--faces-out"))
+    for (const Row& r : rows)
+      if (!r.faces.empty())
+        write_faces(o.get("--faces-out"), r);
+  return 0;
+}
+
+} // namespace ddt_study

@@ -1,0 +1,185 @@
+// `ddt_study performance`: construction times and query throughput of our interpolants on one
+// node set, for the driver's comparison with the peers in the same run. Stages are timed
+// separately (best of --repeats): Delaunay triangulation (CGAL's spatially sorted insertion),
+// gradient estimation (global curvature, as SciPy's CloughTocher2DInterpolator, and local fits),
+// the thin-plate energy flips from Delaunay, and CGAL's Sibson gradient fitting. Queries: the
+// spline on Delaunay and on the DDT, the piecewise linear interpolant, and Sibson's C1
+// interpolant, each on the driver's random and spatially sorted query sets, every walk starting
+// at the previous query's face (as SciPy's does).
+#include "study_common.h"
+
+#include <CGAL/Clough_tocher_interpolant_2.h>
+#include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_2.h>
+#include <CGAL/Interpolation_gradient_fitting_traits_2.h>
+#include <CGAL/estimate_vertex_gradients.h>
+#include <CGAL/interpolation_functions.h>
+#include <CGAL/natural_neighbor_coordinates_2.h>
+#include <CGAL/optimize_triangulation_2.h>
+#include <CGAL/sibson_gradient_fitting.h>
+
+#include <fstream>
+#include <limits>
+
+namespace ddt_study {
+namespace {
+
+namespace DDT = CGAL::Data_dependent_triangulation;
+typedef Planar_types<Epick> Types;
+typedef Types::Delaunay Delaunay;
+typedef Types::Triangulation Triangulation;
+typedef Types::Vertex_handle Vertex_handle;
+typedef Types::Point Point;
+typedef Types::Vector Vector;
+
+typedef Row_gradient_map<Vertex_handle, Vector> Gradient_output;
+
+/// The smallest time of `repeats` runs of `run()`.
+template <class Run> double best_of(std::size_t repeats, Run run) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < repeats; ++i) {
+    const Stopwatch watch;
+    run();
+    best = std::min(best, watch.seconds());
+  }
+  return best;
+}
+
+/// Queries per second of `value(q)` over the set; the sum of the values keeps the work alive
+/// and tells how many queries got a value.
+template <class Value>
+void time_queries(const std::string& name, const std::vector<Point>& queries, std::size_t repeats,
+                  Value value, ddt::Json_object& r) {
+  std::size_t answered = 0;
+  const double t = best_of(repeats, [&]() {
+    answered = 0;
+    double sum = 0;
+    for (const Point& q : queries) {
+      const double s = value(q);
+      if (s == s) {
+        ++answered;
+        sum += s;
+      }
+    }
+    if (sum == 42.4242) // never true in practice; keeps the loop from being optimized away
+      r.add("unlikely", sum);
+  });
+  r.add(name + "_queries_per_second", double(queries.size()) / t)
+      .add(name + "_answered", answered);
+}
+
+std::vector<Point> read_queries(const std::string& path) {
+  std::vector<Point> q;
+  for (const auto& p : read_samples(path, {"x", "y"}).points)
+    q.emplace_back(p[0], p[1]);
+  return q;
+}
+
+} // namespace
+
+int run_performance(const std::vector<std::string>& args) {
+  const Options o(args, {"--nodes", "--queries-random", "--queries-sorted", "--out",
+                         "--sibson-max", "--repeats"});
+  const Samples s = read_samples(o.get("--nodes"), {"x", "y", "f"});
+  const std::vector<Point> random = read_queries(o.get("--queries-random"));
+  const std::vector<Point> sorted = read_queries(o.get("--queries-sorted"));
+  const std::size_t repeats = std::max<std::size_t>(1, o.get_size("--repeats", 1));
+  const std::size_t n = s.points.size();
+  ddt::Json_object r;
+  r.add("nodes", n).add("queries", random.size()).add("repeats", repeats);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+
+  Delaunay dt;
+  r.add("delaunay_seconds", best_of(repeats, [&]() {
+          dt.clear();
+          Types::delaunay(s, dt);
+        }));
+  if (dt.number_of_vertices() != n || dt.dimension() < 2)
+    throw Input_error(o.get("--nodes") + ": duplicate or collinear nodes");
+  const auto values = Types::value_map(s.f);
+  std::vector<Vector> local, curvature;
+  r.add("gradients_local_seconds", best_of(repeats, [&]() {
+          local.assign(n, Vector(0, 0));
+          DDT::estimate_gradients_local_fit(dt, values, Gradient_output{&local});
+        }));
+  r.add("gradients_global_curvature_seconds", best_of(repeats, [&]() {
+          curvature.assign(n, Vector(0, 0));
+          DDT::estimate_gradients_minimum_curvature(dt, values, Gradient_output{&curvature});
+        }));
+  const auto gradients = Types::gradient_map(curvature);
+  Triangulation ddt;
+  std::size_t swaps = 0;
+  r.add("ddt_energy_seconds", best_of(repeats, [&]() {
+          ddt = Triangulation(dt);
+          DDT::Thin_plate_energy_criterion_2<Epick, decltype(values), decltype(gradients)>
+              criterion(values, gradients);
+          swaps = DDT::optimize_triangulation_2(ddt, criterion).number_of_swaps;
+        }));
+  r.add("ddt_energy_swaps", swaps);
+
+  typedef DDT::Clough_tocher_interpolant_2<Triangulation, decltype(values), decltype(gradients)>
+      Spline;
+  const Spline on_delaunay(dt, values, gradients), on_ddt(ddt, values, gradients);
+  for (const auto& [set, queries] : {std::pair<const char*, const std::vector<Point>*>{
+                                         "random", &random},
+                                     {"sorted", &sorted}}) {
+    const std::string suffix = std::string("_") + set;
+    for (const auto& [name, spline] :
+         {std::pair<const char*, const Spline*>{"ct_delaunay", &on_delaunay},
+          {"ct_ddt", &on_ddt}}) {
+      Triangulation::Face_handle hint;
+      time_queries(name + suffix, *queries, repeats,
+                   [&, spline = spline](const Point& q) {
+                     const std::optional<double> v = spline->value(q, hint);
+                     return v ? *v : nan;
+                   },
+                   r);
+    }
+    Triangulation::Face_handle hint;
+    time_queries("linear_delaunay" + suffix, *queries, repeats,
+                 [&](const Point& q) { return linear_value<Triangulation>(dt, s.f, q, hint); },
+                 r);
+  }
+
+  // CGAL's Sibson C1 interpolation; its per-query cost (natural-neighbour coordinates) and its
+  // maps keyed by point make it the slowest: only up to --sibson-max nodes.
+  if (n <= o.get_size("--sibson-max", 100000)) {
+    typedef CGAL::Interpolation_gradient_fitting_traits_2<Epick> Traits;
+    typedef std::map<Point, double, Epick::Less_xy_2> Value_map;
+    typedef std::map<Point, Vector, Epick::Less_xy_2> Gradient_map;
+    Value_map point_values;
+    for (Vertex_handle v : dt.finite_vertex_handles())
+      point_values.emplace(v->point(), s.f[v->info()]);
+    const CGAL::Data_access<Value_map> value_access(point_values);
+    Gradient_map fitted;
+    r.add("sibson_gradient_fitting_seconds", best_of(repeats, [&]() {
+            fitted.clear();
+            CGAL::sibson_gradient_fitting_nn_2(dt, std::inserter(fitted, fitted.begin()),
+                                               value_access, Traits());
+          }));
+    const CGAL::Data_access<Gradient_map> gradient_access(fitted);
+    std::vector<std::pair<Point, double>> coordinates;
+    for (const auto& [set, queries] : {std::pair<const char*, const std::vector<Point>*>{
+                                           "random", &random},
+                                       {"sorted", &sorted}}) {
+      Delaunay::Face_handle hint;
+      time_queries(std::string("sibson_") + set, *queries, repeats,
+                   [&](const Point& q) {
+                     coordinates.clear();
+                     hint = dt.locate(q, hint);
+                     const auto nn = CGAL::natural_neighbor_coordinates_2(
+                         dt, q, std::back_inserter(coordinates), hint);
+                     if (!nn.third)
+                       return nan;
+                     const std::pair<double, bool> v = CGAL::sibson_c1_interpolation(
+                         coordinates.begin(), coordinates.end(), nn.second, q, value_access,
+                         gradient_access, Traits());
+                     return v.second ? v.first : nan;
+                   },
+                   r);
+    }
+  }
+  write_json(o.get("--out"), r);
+  return 0;
+}
+
+} // namespace ddt_study
