@@ -61,6 +61,8 @@ PERFORMANCE_NODE_SEED, PERFORMANCE_QUERY_SEED = 11, 12  # those of performance_p
 # --- output ------------------------------------------------------------------------------------
 
 def cell(value):
+    if value is None:
+        return "-"
     if isinstance(value, float):
         return "nan" if value != value else f"{value:.4g}"
     return str(value)
@@ -173,7 +175,8 @@ def accuracy_one(exe, work, set_name, function, x, y, queries, inside, results):
                                    ("nodes.csv", "rows.csv", "values.csv"))
     prefix = os.path.join(work, f"{tag}_faces_")
     write_csv(nodes, "x,y,f,fx,fy", (x, y, f, fx, fy))
-    done = run([exe, "accuracy", "--nodes", nodes, "--queries", os.path.join(work, f"{set_name}_q.csv"),
+    queries_csv = os.path.join(work, f"{set_name}_q.csv")
+    done = run([exe, "accuracy", "--nodes", nodes, "--queries", queries_csv,
                 "--rows-out", rows_csv, "--values-out", values_csv, "--faces-out", prefix],
                f"ddt_study accuracy {tag}", results)
     records = []
@@ -597,8 +600,8 @@ def write_index(results, quick, seconds):
                   f"{' --quick' if quick else ''}`.\n\n")
         out.write("Checks: " + ("all passed" if not results.failed_checks else
                                 "FAILED:\n" + "\n".join(f"- {c}" for c in results.failed_checks))
-                  + "\n\nAccuracy tables: accuracy_summary.md, accuracy_<set>.md, accuracy_all.csv; "
-                  "figures: energy_delaunay_vs_ddt.png, performance.png, "
+                  + "\n\nAccuracy tables: accuracy_summary.md, accuracy_<set>.md, "
+                  "accuracy_all.csv; figures: energy_delaunay_vs_ddt.png, performance.png, "
                   "fairness_wigley_triangulations.png.\n\n")
         for title, text in results.sections:
             out.write(f"## {title}\n\n{text}\n")

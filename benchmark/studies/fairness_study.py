@@ -70,6 +70,8 @@ def run_ddt(ddt_exe, work_dir, name, command, arguments):
     elapsed = time.perf_counter() - started
     if done.returncode != 0:
         first = (done.stderr.strip().splitlines() or ["(no message)"])[0]
+        # paths relative to the work folder and the repository, so tables do not depend on them
+        first = first.replace(work_dir + os.sep, "").replace(ROOT + os.sep, "")
         return None, f"exit {done.returncode}: {first}"
     with open(report_path) as f:
         report = json.load(f)

@@ -15,17 +15,14 @@
 // No extrapolation: a query outside the convex hull gets 'nan' (the driver moves grid points
 // outside the hull to the hull, for every method alike).
 #include "study_common.h"
+#include "study_sibson.h"
 
 #include <CGAL/Clough_tocher_interpolant_2.h>
 #include <CGAL/Data_dependent_triangulation/Dyn_levin_rippa_criterion_2.h>
 #include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_2.h>
 #include <CGAL/Data_dependent_triangulation/optimize_with_reestimation.h>
-#include <CGAL/Interpolation_gradient_fitting_traits_2.h>
 #include <CGAL/estimate_vertex_gradients.h>
-#include <CGAL/interpolation_functions.h>
-#include <CGAL/natural_neighbor_coordinates_2.h>
 #include <CGAL/optimize_triangulation_2.h>
-#include <CGAL/sibson_gradient_fitting.h>
 
 #include <fstream>
 #include <functional>
@@ -36,13 +33,7 @@ namespace ddt_study {
 namespace {
 
 namespace DDT = CGAL::Data_dependent_triangulation;
-typedef Planar_types<Epick> Types;
-typedef Types::Delaunay Delaunay;
-typedef Types::Triangulation Triangulation;
-typedef Types::Vertex_handle Vertex_handle;
-typedef Types::Point Point;
-typedef Types::Vector Vector;
-typedef Triangulation::Face_handle Face_handle;
+using namespace with_epick;
 
 const double nan = std::numeric_limits<double>::quiet_NaN();
 
@@ -78,9 +69,7 @@ std::vector<double> linear_values(const Triangulation& tr, const Problem& p) {
   return s;
 }
 
-typedef Row_gradient_map<Vertex_handle, Vector> Gradient_output;
-
-/// The gradients named `mode` on `tr`; returns the estimator's status name.
+/// The gradients named `mode` on `tr`; returns the estimator's status, as a sentence.
 std::string gradients_on(const Triangulation& tr, const Problem& p, const std::string& mode,
                          std::vector<Vector>& g) {
   if (mode == "exact") {
@@ -153,49 +142,17 @@ void run_clough_tocher(const Problem& p, Row& row, const std::string& gradients,
 }
 
 void run_sibson(const Problem& p, Row& row, bool fitted_gradients) {
-  typedef CGAL::Interpolation_gradient_fitting_traits_2<Epick> Traits;
-  typedef std::map<Point, double, Epick::Less_xy_2> Value_map;
-  typedef std::map<Point, Vector, Epick::Less_xy_2> Gradient_map;
-  Value_map values;
-  Gradient_map gradients;
-  for (Vertex_handle v : p.delaunay.finite_vertex_handles())
-    values.emplace(v->point(), p.samples.f[v->info()]);
-  const CGAL::Data_access<Value_map> value_access(values);
+  Sibson_interpolant sibson(p.delaunay, p.samples.f);
   if (fitted_gradients)
-    CGAL::sibson_gradient_fitting_nn_2(p.delaunay, std::inserter(gradients, gradients.begin()),
-                                       value_access, Traits());
+    sibson.fit_gradients();
   else
-    for (Vertex_handle v : p.delaunay.finite_vertex_handles())
-      gradients.emplace(v->point(),
-                        Vector(p.samples.fx[v->info()], p.samples.fy[v->info()]));
-  // sibson_gradient_fitting_nn_2 writes no gradient for hull vertices (their natural-neighbour
-  // region is unbounded), so queries with such a neighbour get no C1 value: they get CGAL's
-  // Sibson C0 (linear_interpolation) value instead, and the status counts them.
-  const CGAL::Data_access<Gradient_map> gradient_access(gradients);
-  std::size_t fallbacks = 0;
-  std::vector<std::pair<Point, double>> coordinates;
-  for (const Point& q : p.queries) {
-    coordinates.clear();
-    const auto nn = CGAL::natural_neighbor_coordinates_2(p.delaunay, q,
-                                                         std::back_inserter(coordinates));
-    double s = nan;
-    if (nn.third) {
-      const std::pair<double, bool> r = CGAL::sibson_c1_interpolation(
-          coordinates.begin(), coordinates.end(), nn.second, q, value_access, gradient_access,
-          Traits());
-      if (r.second) {
-        s = r.first;
-      } else {
-        ++fallbacks;
-        s = CGAL::linear_interpolation(coordinates.begin(), coordinates.end(), nn.second,
-                                       value_access);
-      }
-    }
-    row.values.push_back(s);
-  }
-  if (fallbacks)
-    row.status = std::to_string(fallbacks) + " queries with Sibson's C0 value (a natural " +
-                 "neighbour on the hull has no fitted gradient)";
+    sibson.use_exact_gradients(p.samples.fx, p.samples.fy);
+  Delaunay::Face_handle hint;
+  for (const Point& q : p.queries)
+    row.values.push_back(sibson.value(q, hint));
+  if (sibson.fallbacks())
+    row.status = std::to_string(sibson.fallbacks()) + " queries with Sibson's C0 value (a " +
+                 "natural neighbour on the hull has no fitted gradient)";
 }
 
 /// Every configuration, in table order, with what it runs.

@@ -199,6 +199,18 @@ double linear_value(const Triangulation& tr, const std::vector<double>& f,
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
 
+/// The types of the accuracy and performance modes (the robustness mode varies the kernel).
+namespace with_epick {
+typedef Planar_types<Epick> Types;
+typedef Types::Delaunay Delaunay;
+typedef Types::Triangulation Triangulation;
+typedef Types::Vertex_handle Vertex_handle;
+typedef Types::Point Point;
+typedef Types::Vector Vector;
+typedef Triangulation::Face_handle Face_handle;
+typedef Row_gradient_map<Vertex_handle, Vector> Gradient_output;
+} // namespace with_epick
+
 int run_accuracy(const std::vector<std::string>& args);
 int run_robustness(const std::vector<std::string>& args);
 int run_performance(const std::vector<std::string>& args);

@@ -7,15 +7,12 @@
 // interpolant, each on the driver's random and spatially sorted query sets, every walk starting
 // at the previous query's face (as SciPy's does).
 #include "study_common.h"
+#include "study_sibson.h"
 
 #include <CGAL/Clough_tocher_interpolant_2.h>
 #include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_2.h>
-#include <CGAL/Interpolation_gradient_fitting_traits_2.h>
 #include <CGAL/estimate_vertex_gradients.h>
-#include <CGAL/interpolation_functions.h>
-#include <CGAL/natural_neighbor_coordinates_2.h>
 #include <CGAL/optimize_triangulation_2.h>
-#include <CGAL/sibson_gradient_fitting.h>
 
 #include <fstream>
 #include <limits>
@@ -24,14 +21,7 @@ namespace ddt_study {
 namespace {
 
 namespace DDT = CGAL::Data_dependent_triangulation;
-typedef Planar_types<Epick> Types;
-typedef Types::Delaunay Delaunay;
-typedef Types::Triangulation Triangulation;
-typedef Types::Vertex_handle Vertex_handle;
-typedef Types::Point Point;
-typedef Types::Vector Vector;
-
-typedef Row_gradient_map<Vertex_handle, Vector> Gradient_output;
+using namespace with_epick;
 
 /// The smallest time of `repeats` runs of `run()`.
 template <class Run> double best_of(std::size_t repeats, Run run) {
@@ -143,39 +133,14 @@ int run_performance(const std::vector<std::string>& args) {
   // CGAL's Sibson C1 interpolation; its per-query cost (natural-neighbour coordinates) and its
   // maps keyed by point make it the slowest: only up to --sibson-max nodes.
   if (n <= o.get_size("--sibson-max", 100000)) {
-    typedef CGAL::Interpolation_gradient_fitting_traits_2<Epick> Traits;
-    typedef std::map<Point, double, Epick::Less_xy_2> Value_map;
-    typedef std::map<Point, Vector, Epick::Less_xy_2> Gradient_map;
-    Value_map point_values;
-    for (Vertex_handle v : dt.finite_vertex_handles())
-      point_values.emplace(v->point(), s.f[v->info()]);
-    const CGAL::Data_access<Value_map> value_access(point_values);
-    Gradient_map fitted;
-    r.add("sibson_gradient_fitting_seconds", best_of(repeats, [&]() {
-            fitted.clear();
-            CGAL::sibson_gradient_fitting_nn_2(dt, std::inserter(fitted, fitted.begin()),
-                                               value_access, Traits());
-          }));
-    const CGAL::Data_access<Gradient_map> gradient_access(fitted);
-    std::vector<std::pair<Point, double>> coordinates;
+    Sibson_interpolant sibson(dt, s.f);
+    r.add("sibson_gradient_fitting_seconds", best_of(repeats, [&]() { sibson.fit_gradients(); }));
     for (const auto& [set, queries] : {std::pair<const char*, const std::vector<Point>*>{
                                            "random", &random},
                                        {"sorted", &sorted}}) {
       Delaunay::Face_handle hint;
       time_queries(std::string("sibson_") + set, *queries, repeats,
-                   [&](const Point& q) {
-                     coordinates.clear();
-                     hint = dt.locate(q, hint);
-                     const auto nn = CGAL::natural_neighbor_coordinates_2(
-                         dt, q, std::back_inserter(coordinates), hint);
-                     if (!nn.third)
-                       return nan;
-                     const std::pair<double, bool> v = CGAL::sibson_c1_interpolation(
-                         coordinates.begin(), coordinates.end(), nn.second, q, value_access,
-                         gradient_access, Traits());
-                     return v.second ? v.first : nan;
-                   },
-                   r);
+                   [&](const Point& q) { return sibson.value(q, hint); }, r);
     }
   }
   write_json(o.get("--out"), r);

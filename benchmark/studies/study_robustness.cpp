@@ -22,6 +22,13 @@ namespace {
 
 namespace DDT = CGAL::Data_dependent_triangulation;
 
+/// The double nearest to a number: CGAL::to_double() of a lazy exact number only rounds its
+/// interval approximation, which is wide after long computations (energies of slivers).
+inline double nearest_double(double x) { return x; }
+template <class ET> double nearest_double(const CGAL::Lazy_exact_nt<ET>& x) {
+  return CGAL::to_double(x.exact());
+}
+
 Epick::Point_2 exact_point(double x, double y) { return Epick::Point_2(x, y); }
 template <class P> Epick::Point_2 exact_point(const P& p) {
   return exact_point(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
@@ -73,7 +80,7 @@ void evaluate(const Spline& spline, const Triangulation& tr, const Samples& s,
       ++no_value;
       return;
     }
-    const double v = CGAL::to_double(*value);
+    const double v = nearest_double(*value);
     if (!std::isfinite(v))
       ++not_finite;
     else if (truth)
@@ -119,7 +126,8 @@ template <class K> ddt::Json_object run_case(const Samples& s, std::size_t max_s
     typedef DDT::Clough_tocher_interpolant_2<typename Types::Triangulation, decltype(values),
                                              decltype(gradients)>
         Spline;
-    const double energy_before = CGAL::to_double(Spline(tr, values, gradients).thin_plate_energy());
+    const double energy_before =
+        nearest_double(Spline(tr, values, gradients).thin_plate_energy());
     DDT::Thin_plate_energy_criterion_2<K, decltype(values), decltype(gradients)> criterion(
         values, gradients);
     const DDT::Flip_statistics st = DDT::optimize_triangulation_2(
@@ -131,7 +139,7 @@ template <class K> ddt::Json_object run_case(const Samples& s, std::size_t max_s
     Validity::of(tr).add_to(r, "ddt", false);
     stage = "evaluation";
     const Spline spline(tr, values, gradients);
-    const double energy_after = CGAL::to_double(spline.thin_plate_energy());
+    const double energy_after = nearest_double(spline.thin_plate_energy());
     r.add("energy_before", energy_before).add("energy_after", energy_after);
     r.add("energy_not_finite", !std::isfinite(energy_before) || !std::isfinite(energy_after));
     evaluate<K>(spline, tr, s, r);
