@@ -142,8 +142,8 @@ def core_face_mask(points, triangles):
     convex hull: a fixed region, away from the hull's slivers (which no swap can remove and which
     can hold nearly all of the energy), on which Delaunay and DDT energies can be compared."""
     centroids = points[triangles].mean(axis=1)
-    polygon = rb._hull_polygon(points[:, 0], points[:, 1])
-    foot = rb._nearest_boundary_points(polygon, centroids[:, 0], centroids[:, 1])
+    polygon = rb.hull_polygon(points[:, 0], points[:, 1])
+    foot = rb.nearest_boundary_points(polygon, centroids[:, 0], centroids[:, 1])
     margin = CORE_MARGIN * np.hypot(*np.ptp(points, axis=0))
     return np.linalg.norm(centroids - foot, axis=1) >= margin
 

@@ -14,11 +14,12 @@ What it provides (nothing is measured here; the studies call these):
 and the extrapolation rule on every node set.
 """
 from collections import namedtuple
-from fractions import Fraction
 from pathlib import Path
 
 import numpy as np
 from scipy.spatial import ConvexHull
+
+from exact_orientation import inside_convex_polygon
 
 NODES_CSV = Path(__file__).resolve().parents[1] / "data" / "renka_brown_nodes.csv"
 RANDOM_SEED = 792  # the algorithm's number; documented in the tables
@@ -214,35 +215,10 @@ def grid(n=GRID_SIZE):
 
 # --- the extrapolation rule -------------------------------------------------------------------
 
-_ORIENTATION_ERROR_BOUND = 4 * np.finfo(float).eps  # > Shewchuk's ccwerrboundA (3 + 16 eps) eps
-
-
-def _orientation_signs(a, b, px, py):
-    """Sign of orient(a, b, p) for each point p, exact: a float filter, then Fractions for the
-    points whose float determinant is too close to zero to trust."""
-    dx, dy = b[0] - a[0], b[1] - a[1]
-    left, right = dx * (py - a[1]), dy * (px - a[0])
-    det = left - right
-    sign = np.sign(det)
-    doubtful = np.abs(det) <= _ORIENTATION_ERROR_BOUND * (np.abs(left) + np.abs(right))
-    for k in np.flatnonzero(doubtful):
-        ax, ay, bx, by, qx, qy = map(Fraction, (a[0], a[1], b[0], b[1], px[k], py[k]))
-        exact = (bx - ax) * (qy - ay) - (by - ay) * (qx - ax)
-        sign[k] = (exact > 0) - (exact < 0)
-    return sign
-
-
-def _hull_polygon(x, y):
+def hull_polygon(x, y):
     """Hull vertices, counter-clockwise (Qhull's order in 2D)."""
     points = np.c_[x, y]
     return points[ConvexHull(points).vertices]
-
-
-def _inside_or_on(polygon, px, py):
-    inside = np.ones(len(px), dtype=bool)
-    for a, b in zip(polygon, np.roll(polygon, -1, axis=0)):
-        inside &= _orientation_signs(a, b, px, py) >= 0
-    return inside
 
 
 def _polygon_centroid(polygon):
@@ -251,7 +227,7 @@ def _polygon_centroid(polygon):
     return ((polygon + following) * cross[:, None]).sum(axis=0) / (3 * cross.sum())
 
 
-def _nearest_boundary_points(polygon, px, py):
+def nearest_boundary_points(polygon, px, py):
     """For each point, its nearest point on the polygon's boundary (edges as closed segments)."""
     a, edge = polygon, np.roll(polygon, -1, axis=0) - polygon
     rel = np.stack([px, py], axis=1)[:, None, :] - a[None, :, :]            # (points, edges, 2)
@@ -270,12 +246,12 @@ def evaluation_points(x, y, gx, gy):
     replaced by their nearest hull-boundary point moved 1e-9 x the bounding-box diagonal toward
     the hull's centroid, so every method's point location finds a triangle."""
     gx, gy = np.asarray(gx, dtype=float), np.asarray(gy, dtype=float)
-    polygon = _hull_polygon(x, y)
-    inside = _inside_or_on(polygon, gx, gy)
+    polygon = hull_polygon(x, y)
+    inside = inside_convex_polygon(polygon, np.c_[gx, gy], strictly=False)
     qx, qy = gx.copy(), gy.copy()
     outside = ~inside
     if outside.any():
-        foot = _nearest_boundary_points(polygon, gx[outside], gy[outside])
+        foot = nearest_boundary_points(polygon, gx[outside], gy[outside])
         toward = _polygon_centroid(polygon) - foot
         step = INWARD_STEP * np.hypot(np.ptp(x), np.ptp(y))
         moved = foot + step * toward / np.linalg.norm(toward, axis=1)[:, None]
@@ -329,10 +305,10 @@ def _check_extrapolation():
     for name in NODE_SET_NAMES:
         x, y = node_set(name)
         qx, qy, inside = evaluation_points(x, y, gx, gy)
-        polygon = _hull_polygon(x, y)
+        polygon = hull_polygon(x, y)
         moved = np.hypot(qx - gx, qy - gy)
-        assert _inside_or_on(polygon, qx, qy).all(), name
-        assert _inside_or_on(polygon, x, y).all(), name
+        assert inside_convex_polygon(polygon, np.c_[qx, qy], strictly=False).all(), name
+        assert inside_convex_polygon(polygon, np.c_[x, y], strictly=False).all(), name
         assert (moved[inside] == 0).all() and (moved[~inside] > 0).all(), name
         print(f"{name:>11}: {len(x)} nodes, {inside.sum()} grid points inside the hull, "
               f"{(~inside).sum()} moved (at most {moved.max():.3f})")

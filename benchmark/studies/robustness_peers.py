@@ -27,7 +27,6 @@ Peers: scipy-ct (CloughTocher2DInterpolator, defaults), scipy-ct-rescale (rescal
 scipy-linear (LinearNDInterpolator), mpl-min_E and mpl-geom (Triangulation + CubicTriInterpolator).
 `build_peer` and `run_in_child` are shared with performance_peers.py.
 """
-import fractions
 import multiprocessing
 import signal
 import time
@@ -35,6 +34,8 @@ import warnings
 from typing import Callable, NamedTuple
 
 import numpy as np
+
+from exact_orientation import inside_convex_polygon, orientation_signs
 
 try:  # imported here so that the construction times do not include the import
     import scipy.interpolate as scipy_interpolate
@@ -140,27 +141,6 @@ def run_in_child(function, args, timeout_s):
 
 # --- what is measured ----------------------------------------------------------------------------
 
-ORIENTATION_ERROR_BOUND = 3.3306690738754716e-16  # Shewchuk's ccwerrboundA, (3 + 16 eps) eps
-
-
-def orientation_signs(a, b, c):
-    """Exact sign of the orientation of the triangles (a, b, c), each an (m, 2) array.
-
-    A floating-point filter (Shewchuk's static bound, no underflow assumed) decides most; the
-    uncertain ones are recomputed with fractions.Fraction on the double coordinates.
-    """
-    left = (a[:, 0] - c[:, 0]) * (b[:, 1] - c[:, 1])
-    right = (a[:, 1] - c[:, 1]) * (b[:, 0] - c[:, 0])
-    determinant = left - right
-    signs = np.sign(determinant).astype(int)
-    uncertain = np.abs(determinant) <= ORIENTATION_ERROR_BOUND * (np.abs(left) + np.abs(right))
-    for i in np.flatnonzero(uncertain):
-        (ax, ay), (bx, by), (cx, cy) = (map(fractions.Fraction, p[i]) for p in (a, b, c))
-        exact = (ax - cx) * (by - cy) - (ay - cy) * (bx - cx)
-        signs[i] = (exact > 0) - (exact < 0)
-    return signs
-
-
 def nonpositive_triangles(x, y, triangles):
     """Number of triangles whose orientation, computed exactly, is <= 0."""
     sites = np.column_stack([x, y])
@@ -184,17 +164,6 @@ def convex_hull(sites):
             kept.append(p)
         return kept[:-1]
     return np.array(chain(ordered) + chain(ordered[::-1]))
-
-
-def strictly_inside_hull(points, hull):
-    """Mask of the points strictly inside the convex polygon `hull` (counterclockwise)."""
-    inside = np.full(len(points), len(hull) >= 3)
-    for start, end in zip(hull, np.roll(hull, -1, axis=0)):
-        candidates = np.flatnonzero(inside)
-        a = np.broadcast_to(start, (len(candidates), 2))
-        b = np.broadcast_to(end, (len(candidates), 2))
-        inside[candidates] = orientation_signs(a, b, points[candidates]) > 0
-    return inside
 
 
 def nearest_neighbour_midpoints(sites):
@@ -221,7 +190,7 @@ def hull_query_sets(x, y):
         return {name: np.empty((0, 2)) for name in QUERY_SETS}
     hull = convex_hull(sites)
     candidates = {"midpoints": nearest_neighbour_midpoints(sites), "grid": bounding_box_grid(sites)}
-    return {name: points[strictly_inside_hull(points, hull)] for name, points in candidates.items()}
+    return {name: points[inside_convex_polygon(hull, points, strictly=True)] for name, points in candidates.items()}
 
 
 def unique_site_mask(x, y):

@@ -5,7 +5,7 @@
 // the thin-plate energy flips from Delaunay, and CGAL's Sibson gradient fitting. Queries: the
 // spline on Delaunay and on the DDT, the piecewise linear interpolant, and Sibson's C1
 // interpolant, each on the driver's random and spatially sorted query sets, every walk starting
-// at the previous query's face (as SciPy's does).
+// at the previous query's face.
 #include "study_common.h"
 #include "study_sibson.h"
 
@@ -14,7 +14,7 @@
 #include <CGAL/estimate_vertex_gradients.h>
 #include <CGAL/optimize_triangulation_2.h>
 
-#include <fstream>
+#include <cmath>
 #include <limits>
 
 namespace ddt_study {
@@ -34,8 +34,7 @@ template <class Run> double best_of(std::size_t repeats, Run run) {
   return best;
 }
 
-/// Queries per second of `value(q)` over the set; the sum of the values keeps the work alive
-/// and tells how many queries got a value.
+/// Queries per second of `value(q)` over the set, and how many queries got a value.
 template <class Value>
 void time_queries(const std::string& name, const std::vector<Point>& queries, std::size_t repeats,
                   Value value, ddt::Json_object& r) {
@@ -45,13 +44,13 @@ void time_queries(const std::string& name, const std::vector<Point>& queries, st
     double sum = 0;
     for (const Point& q : queries) {
       const double s = value(q);
-      if (s == s) {
+      if (!std::isnan(s)) {
         ++answered;
         sum += s;
       }
     }
-    if (sum == 42.4242) // never true in practice; keeps the loop from being optimized away
-      r.add("unlikely", sum);
+    volatile double sink = sum; // the values are used: the loop cannot be optimized away
+    (void)sink;
   });
   r.add(name + "_queries_per_second", double(queries.size()) / t)
       .add(name + "_answered", answered);
