@@ -17,6 +17,7 @@ option(DDT_BUILD_EXAMPLES "Build the examples" ON)
 option(DDT_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 # Cheaper cold builds (CI) at the price of recompiling a whole batch when one file changes.
 option(DDT_UNITY_BUILD "Compile ddt_tests and ddt in unity batches" OFF)
+option(DDT_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   set(_ddt_have_benchmark ON)
@@ -29,12 +30,15 @@ if(DDT_BUILD_BENCHMARKS AND NOT benchmark_FOUND)
 endif()
 
 # ccache speeds up rebuilds; the sloppiness settings let it cache translation units that use
-# CMake's precompiled headers (otherwise it silently falls back to uncached compiles).
+# CMake's precompiled headers (otherwise it silently falls back to uncached compiles). BASEDIR and
+# NOHASHDIR make paths relative to the source tree, so that two clones (a work tree and CI's fresh
+# clone) share cache entries; debug information may then name the other clone's paths.
 find_program(DDT_CCACHE ccache)
 if(DDT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER
       ${CMAKE_COMMAND} -E env
       "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime"
+      "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}" CCACHE_NOHASHDIR=true
       ${DDT_CCACHE})
 endif()
 
@@ -111,6 +115,7 @@ ddt_add_optional_subdirectory(DDT_BUILD_TOOLS tools/ddt)
 ddt_add_optional_subdirectory(DDT_BUILD_TESTS test)
 ddt_add_optional_subdirectory(DDT_BUILD_EXAMPLES examples)
 ddt_add_optional_subdirectory(DDT_BUILD_BENCHMARKS benchmark)
+ddt_add_optional_subdirectory(DDT_BUILD_FUZZERS fuzz)
 
 # API documentation (`cmake --build build --target doc`).
 find_package(Doxygen QUIET)

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages needed to build, test and benchmark the package.
 # Idempotent: if everything is already installed it returns immediately without touching apt.
+#   install_dependencies.sh          what the build, tests and benchmarks need
+#   install_dependencies.sh --fuzz   that, plus clang-14 and libFuzzer (scripts/run_fuzz.sh)
 set -euo pipefail
 
 packages=(
@@ -9,6 +11,9 @@ packages=(
   libgtest-dev libbenchmark-dev
   python3-matplotlib python3-scipy python3-numpy
 )
+if [[ "${1:-}" == "--fuzz" ]]; then
+  packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)
+fi
 
 missing=()
 for pkg in "${packages[@]}"; do

@@ -465,7 +465,7 @@ const char* const square = "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0,0\n0,1,1,0,0\n1,1,1,
 
 const Bad_case bad_cases[] = {
     {"not a number", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0,0\nabc,1,1,0,0\n", nullptr, "bad.csv:4",
-     "'abc' is not a number"},
+     "'abc' is not a decimal number"},
     {"nan", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,nan,0,0\n0,1,1,0,0\n", nullptr, "bad.csv:3", "'nan'"},
     {"inf", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0,0\n0,1,1,-inf,0\n", nullptr, "bad.csv:4", "'-inf'"},
     {"column count", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0\n0,1,1,0,0\n", nullptr, "bad.csv:3",

@@ -126,7 +126,7 @@ TEST(GradientEstimationStatus, EveryStatusHasADistinctMessage) {
       Gradient_estimation_status::ok, Gradient_estimation_status::stabilized,
       Gradient_estimation_status::not_converged, Gradient_estimation_status::too_few_neighbours,
       Gradient_estimation_status::degenerate_neighbourhood,
-      Gradient_estimation_status::singular_system};
+      Gradient_estimation_status::singular_system, Gradient_estimation_status::non_finite_result};
   std::vector<std::string> messages;
   for (auto s : all) messages.push_back(DDT::to_string(s));
   for (std::size_t i = 0; i < messages.size(); ++i)

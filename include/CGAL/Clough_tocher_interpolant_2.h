@@ -5,6 +5,7 @@
 #define CGAL_CLOUGH_TOCHER_INTERPOLANT_2_H
 
 #include <CGAL/Clough_tocher_spline_traits_2.h>
+#include <CGAL/Data_dependent_triangulation/internal/Filtered_thin_plate_energy.h>
 #include <CGAL/Data_dependent_triangulation/internal/Sample_triangles.h>
 #include <CGAL/Data_dependent_triangulation/parameters.h>
 #include <CGAL/Kernel_traits.h>
@@ -16,6 +17,7 @@
 #include <cstddef>
 #include <map>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -142,14 +144,23 @@ public:
     return value(q, hint);
   }
 
-  /// Total thin-plate energy: the sum over finite faces (exact with an exact kernel); linear in
-  /// their number.
+  /// Total thin-plate energy: the sum over finite faces. Exact with an exact kernel; with a
+  /// kernel whose `FT` is `double` (e.g. `Exact_predicates_inexact_constructions_kernel`) and the
+  /// default traits, certified to a relative error of 1e-9 on every input (and never negative):
+  /// each face is evaluated with intervals, and the faces whose enclosure is too wide again with
+  /// exact rationals (needles, large offsets, nearly cancelling data). Linear in the number of
+  /// faces when the intervals suffice (the common case).
   FT thin_plate_energy() const {
-    FT total(0);
-    for (Face_handle f : tr_.finite_face_handles())
-      total += traits_.compute_thin_plate_energy_object()(point(f, 0), point(f, 1), point(f, 2),
-                                                          coefficients(f));
-    return total;
+    if constexpr (std::is_same<FT, double>::value &&
+                  std::is_same<Traits, Clough_tocher_spline_traits_2<Kernel>>::value) {
+      return certified_thin_plate_energy();
+    } else {
+      FT total(0);
+      for (Face_handle f : tr_.finite_face_handles())
+        total += traits_.compute_thin_plate_energy_object()(point(f, 0), point(f, 1), point(f, 2),
+                                                            coefficients(f));
+      return total;
+    }
   }
 
   /// Samples the spline into `mesh` as the height field (x, y, s(x, y)): every finite face is
@@ -187,6 +198,25 @@ public:
   }
 
 private:
+  double certified_thin_plate_energy() const {
+    typedef internal::Filtered_thin_plate_energy<Kernel, Clough_tocher_spline_traits_2> Filter;
+    const std::vector<Face_handle> faces(tr_.finite_face_handles().begin(),
+                                         tr_.finite_face_handles().end());
+    auto evaluate = [&](auto stage, std::size_t i) {
+      const Face_handle f = faces[i];
+      const Vertex_handle u = f->vertex(0), v = f->vertex(1), w = f->vertex(2);
+      return stage(point(f, 0), point(f, 1), point(f, 2), get(values_, u), get(values_, v),
+                   get(values_, w), get(gradients_, u), get(gradients_, v), get(gradients_, w));
+    };
+    auto approximate = [&](std::size_t i) {
+      return evaluate([](const auto&... data) { return Filter::approximate(data...); }, i);
+    };
+    auto exact = [&](std::size_t i) {
+      return evaluate([](const auto&... data) { return Filter::exact(data...); }, i);
+    };
+    return internal::certified_energy_sum(faces.size(), approximate, exact);
+  }
+
   static Point_2 to_point_2(const typename Kernel::Point_2& p) { return p; }
   static Point_2 to_point_2(const typename Kernel::Point_3& p) { return Point_2(p.x(), p.y()); }
   Point_2 point(Face_handle f, int i) const { return to_point_2(f->vertex(i)->point()); }

@@ -8,6 +8,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Clough_tocher_spline_traits_3.h>
+#include <CGAL/Data_dependent_triangulation/internal/Filtered_thin_plate_energy.h>
 #include <CGAL/Data_dependent_triangulation/internal/Sample_triangles.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
@@ -187,15 +188,23 @@ public:
   }
 
   /// Total thin-plate energy, the sum over the faces (for vector-valued data, over the
-  /// components too); the area of a spatial triangle goes through `CGAL::approximate_sqrt`.
+  /// components too). With a kernel whose `FT` is `double` and the default traits: certified to a
+  /// relative error of 1e-9 and never negative (intervals per face, then exact rationals for the
+  /// energy x area and the squared area of the faces whose enclosure is too wide, and a certified
+  /// square root). Otherwise the area of a spatial triangle goes through `CGAL::approximate_sqrt`.
   FT thin_plate_energy() const {
-    FT total(0);
-    for (face_descriptor f : faces(mesh_)) {
-      const std::array<vertex_descriptor, 3> v = vertices(f);
-      total += traits_.compute_thin_plate_energy_object()(get(vpm_, v[0]), get(vpm_, v[1]),
-                                                          get(vpm_, v[2]), coefficients(f));
+    if constexpr (std::is_same<FT, double>::value &&
+                  std::is_same<Traits, Clough_tocher_spline_traits_3<Kernel>>::value) {
+      return certified_thin_plate_energy();
+    } else {
+      FT total(0);
+      for (face_descriptor f : faces(mesh_)) {
+        const std::array<vertex_descriptor, 3> v = vertices(f);
+        total += traits_.compute_thin_plate_energy_object()(get(vpm_, v[0]), get(vpm_, v[1]),
+                                                            get(vpm_, v[2]), coefficients(f));
+      }
+      return total;
     }
-    return total;
   }
 
   /// Samples every face on its barycentric lattice (`subdivisions`^2 triangles a face, shared
@@ -250,6 +259,24 @@ public:
   }
 
 private:
+  double certified_thin_plate_energy() const {
+    typedef internal::Filtered_thin_plate_energy<Kernel, Clough_tocher_spline_traits_3> Filter;
+    const std::vector<face_descriptor> face_list(faces(mesh_).first, faces(mesh_).second);
+    auto evaluate = [&](auto stage, std::size_t i) {
+      const std::array<vertex_descriptor, 3> v = vertices(face_list[i]);
+      return stage(get(vpm_, v[0]), get(vpm_, v[1]), get(vpm_, v[2]), get(values_, v[0]),
+                   get(values_, v[1]), get(values_, v[2]), get(gradients_, v[0]),
+                   get(gradients_, v[1]), get(gradients_, v[2]));
+    };
+    auto approximate = [&](std::size_t i) {
+      return evaluate([](const auto&... data) { return Filter::approximate(data...); }, i);
+    };
+    auto exact = [&](std::size_t i) {
+      return evaluate([](const auto&... data) { return Filter::exact(data...); }, i);
+    };
+    return internal::certified_energy_sum(face_list.size(), approximate, exact);
+  }
+
   typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap> Primitive;
   typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> Tree;
 

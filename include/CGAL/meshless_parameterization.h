@@ -204,7 +204,10 @@ reconstructed surface (a closed surface, possibly with a gap in its sampling), o
 least 5 points and a quarter of the boundary's length in points (a hole or a second component) gives
 `boundary_not_found`; smaller loops are gaps of the reconstruction and their points are interior
 (counted in `number_of_other_boundary_candidates`). Boundary points that the reconstruction bridges
-(a concave stretch of the boundary) are interior points of the parameterization. The loop starts at
+(a concave stretch of the boundary) are interior points of the parameterization. The front runs
+on the points scaled by the power of two that brings their bounding-box diagonal into [1, 2)
+(exact; CGAL's advancing front has absolute tolerances), so the result does not depend on the
+extent of the cloud: every other step compares lengths with lengths. The loop starts at
 its smallest index and is oriented so that the largest coordinate (in absolute value) of its vector
 area 1/2 sum p_k x p_k+1 is positive: a cloud spread over the xy-plane keeps the orientation of (x,
 y). A user-given loop keeps its order.
@@ -560,11 +563,15 @@ meshless_parameterize(const PointRange& points, std::vector<Point_2>& uv,
       const double q = weights_kind == Meshless_weights::uniform            ? 0.
                        : weights_kind == Meshless_weights::inverse_distance ? power
                                                                             : 1.;
+      // Distances relative to the nearest neighbour (neighbours are sorted by distance): the
+      // normalised weights are the same, and d^-q cannot overflow for tiny clouds.
+      const double nearest_distance =
+          std::sqrt(CGAL::squared_distance(p[i], p[neighbors[i].front()]));
       double sum = 0;
       rows[i].clear();
       for (std::size_t j : neighbors[i]) {
         const double d = std::sqrt(CGAL::squared_distance(p[i], p[j]));
-        const double wij = q == 0 ? 1. : std::pow(d, -q);
+        const double wij = q == 0 ? 1. : std::pow(d / nearest_distance, -q);
         rows[i].emplace_back(j, wij);
         sum += wij;
       }

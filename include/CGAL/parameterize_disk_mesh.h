@@ -488,6 +488,76 @@ parameterize_disk_mesh_impl(TriangleMesh& mesh, UVMap uv_map, VertexPointMap vpm
   return result;
 }
 
+// CGAL's parameterizers are not scale-invariant. The fixed-border methods keep the border
+// vertices in the system as rows (1, uv), next to rows whose weights scale like 1/length (mean
+// value) or 1/length^2 (authalic): the solver's relative residual then neglects the interior rows
+// of a large mesh (measured on 400 samples at extent 1e9: uv 2e-8 off for mean value, 3e-2 for
+// authalic, 1e-2 for iterative authalic, against extent 1). ARAP (the hybrid model of Liu et
+// al. 2008, lambda = 1000 above) weighs squared lengths against the pure number lambda: nearly
+// ASAP at extent 1e3, rigid at 1e-3. So every method runs on the points scaled by 2^-e, e the
+// binary exponent of the bounding-box diagonal: exact, and every mesh then behaves as its copy of
+// diagonal in [1, 2) (untouched when it is there). Returns 0 when the scaling would not be exact
+// (an underflow or overflow) or the box has no positive finite diagonal.
+template <class TriangleMesh, class VertexPointMap>
+int bounding_box_exponent(const TriangleMesh& mesh, VertexPointMap vpm) {
+  double low[3], high[3];
+  for (int c = 0; c < 3; ++c) {
+    low[c] = std::numeric_limits<double>::infinity();
+    high[c] = -low[c];
+  }
+  for (auto v : vertices(mesh)) {
+    const Vector3d p = to_vector3(get(vpm, v));
+    for (int c = 0; c < 3; ++c) {
+      low[c] = (std::min)(low[c], p[c]);
+      high[c] = (std::max)(high[c], p[c]);
+    }
+  }
+  const double diagonal =
+      std::sqrt(CGAL::square(high[0] - low[0]) + CGAL::square(high[1] - low[1]) +
+                CGAL::square(high[2] - low[2]));
+  if (!(diagonal > 0) || !std::isfinite(diagonal))
+    return 0;
+  const int e = std::ilogb(diagonal);
+  for (auto v : vertices(mesh)) {
+    const Vector3d p = to_vector3(get(vpm, v));
+    for (int c = 0; c < 3; ++c)
+      if (std::ldexp(std::ldexp(p[c], -e), e) != p[c])
+        return 0;
+  }
+  return e;
+}
+
+// Multiplies every point of `vpm` by 2^exponent (exact when `bounding_box_exponent()` allowed it).
+template <class TriangleMesh, class VertexPointMap>
+void scale_points(const TriangleMesh& mesh, VertexPointMap vpm, int exponent) {
+  typedef typename boost::property_traits<VertexPointMap>::value_type Point_3;
+  typedef typename CGAL::Kernel_traits<Point_3>::Kernel::FT FT;
+  const FT factor(std::ldexp(1., exponent));
+  for (auto v : vertices(mesh))
+    put(vpm, v, CGAL::ORIGIN + (get(vpm, v) - CGAL::ORIGIN) * factor);
+}
+
+// Scales the points of a mesh by 2^-exponent for its lifetime, then restores them bit for bit.
+template <class TriangleMesh, class VertexPointMap> class Scoped_power_of_two_scaling {
+public:
+  Scoped_power_of_two_scaling(const TriangleMesh& mesh, VertexPointMap vpm, int exponent)
+      : mesh_(mesh), vpm_(vpm), exponent_(exponent) {
+    if (exponent_ != 0)
+      scale_points(mesh_, vpm_, -exponent_);
+  }
+  ~Scoped_power_of_two_scaling() {
+    if (exponent_ != 0)
+      scale_points(mesh_, vpm_, exponent_);
+  }
+  Scoped_power_of_two_scaling(const Scoped_power_of_two_scaling&) = delete;
+  Scoped_power_of_two_scaling& operator=(const Scoped_power_of_two_scaling&) = delete;
+
+private:
+  const TriangleMesh& mesh_;
+  VertexPointMap vpm_;
+  int exponent_;
+};
+
 } // namespace internal
 
 /*!
@@ -512,12 +582,18 @@ ARAP (two pinned vertices) are translated and scaled uniformly so that their bou
 orientation (CGAL's square border), v is mirrored (v -> 1 - v for the fixed borders), so on
 success every uv triangle is counterclockwise.
 
+The result does not depend on the extent of the mesh: CGAL is called on the points scaled by the
+power of two that brings their bounding-box diagonal into [1, 2) (CGAL's fixed-border systems mix
+unit border rows with weights that scale like 1/length or 1/length^2, and ARAP weighs squared
+lengths against a fixed number). The scaling is exact, and undone exactly before the function
+returns: `mesh` is unchanged. A mesh whose diagonal is already in [1, 2) is not scaled.
+
 \tparam TriangleMesh a model of `FaceListGraph` and `MutableFaceGraph` (CGAL attaches dynamic
         property maps to it); with a `vertex_point_map`, a model of `FaceListGraph` whose copy is
         parameterized (`CGAL::copy_face_graph()` into a `Surface_mesh`)
 \tparam UVMap a `ReadWritePropertyMap` from vertex descriptors to `K::Point_2`, K the kernel of the
         points
-\param mesh the mesh (not modified, non-const as CGAL's parameterizers require)
+\param mesh the mesh (non-const as CGAL's parameterizers require; unchanged on return: see above)
 \param uv_map receives the parameter points
 \param method the parameterization method
 \param np optional named parameters:
@@ -552,8 +628,10 @@ parameterize_disk_mesh(TriangleMesh& mesh, UVMap uv_map, Mesh_parameterization_m
 
   if constexpr (CGAL::parameters::is_default_parameter<NamedParameters,
                                                        CGAL::internal_np::vertex_point_t>::value) {
-    return internal::parameterize_disk_mesh_impl(mesh, uv_map, get(CGAL::vertex_point, mesh),
-                                                 method, border, iterations);
+    const auto vpm = get(CGAL::vertex_point, mesh);
+    const internal::Scoped_power_of_two_scaling<TriangleMesh, decltype(vpm)> scaling(
+        mesh, vpm, internal::bounding_box_exponent(mesh, vpm));
+    return internal::parameterize_disk_mesh_impl(mesh, uv_map, vpm, method, border, iterations);
   } else {
     // CGAL's parameterizers read get(vertex_point, mesh): parameterize a copy carrying the points.
     const auto vpm = get_parameter(np, CGAL::internal_np::vertex_point);
@@ -567,6 +645,8 @@ parameterize_disk_mesh(TriangleMesh& mesh, UVMap uv_map, Mesh_parameterization_m
     CGAL::copy_face_graph(mesh, copy,
                           CGAL::parameters::vertex_point_map(vpm).vertex_to_vertex_output_iterator(
                               std::back_inserter(vertex_pairs)));
+    internal::scale_points(copy, copy.points(),
+                           -internal::bounding_box_exponent(copy, copy.points()));
     auto copy_uv = copy.template add_property_map<copy_vertex, Point_2>("v:ddt_uv").first;
     Mesh_parameterization_result result = internal::parameterize_disk_mesh_impl(
         copy, copy_uv, copy.points(), method, border, iterations);

@@ -4,6 +4,8 @@
 #define DDT_TOOL_CSV_H
 
 #include "errors.h"
+#include "numbers.h"
+#include "output_files.h"
 
 #include <cerrno>
 #include <cmath>
@@ -45,30 +47,6 @@ inline std::string join(const std::vector<std::string>& items, const std::string
   return out;
 }
 
-/// Parses a whole field as a double; false if it is not a number (trailing garbage included).
-inline bool parse_double(const std::string& field, double& value) {
-  if (field.empty())
-    return false;
-  char* end = nullptr;
-  errno = 0;
-  value = std::strtod(field.c_str(), &end);
-  // ERANGE on underflow still gives a usable (denormal or zero) value; overflow gives inf.
-  return end == field.c_str() + field.size();
-}
-
-/// Shortest text that reads back as the same double (`nan` for NaN).
-inline std::string format_double(double x) {
-  if (std::isnan(x))
-    return "nan";
-  char buffer[32];
-  for (int precision = 15; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, x);
-    if (std::strtod(buffer, nullptr) == x)
-      break;
-  }
-  return buffer;
-}
-
 /// The lines of a text file that carry content, with their 1-based numbers: blank lines and lines
 /// starting with '#' are skipped.
 class Line_reader {
@@ -84,7 +62,7 @@ public:
   std::size_t line_number() const { return line_number_; }
 
   bool next(std::string& line) {
-    while (std::getline(in_, line)) {
+    while (read_line(line)) {
       ++line_number_;
       // a UTF-8 byte order mark (spreadsheet exports) is not part of the first column's name
       if (line_number_ == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0)
@@ -99,6 +77,27 @@ public:
   }
 
 private:
+  // One line ended by LF, CRLF or a lone CR (classic Mac files), so that every convention gives the
+  // same lines and line numbers.
+  bool read_line(std::string& line) {
+    line.clear();
+    std::streambuf& buffer = *in_.rdbuf();
+    typedef std::char_traits<char> Traits;
+    for (;;) {
+      const Traits::int_type c = buffer.sbumpc();
+      if (Traits::eq_int_type(c, Traits::eof()))
+        return !line.empty();
+      if (c == '\n')
+        return true;
+      if (c == '\r') {
+        if (buffer.sgetc() == '\n')
+          buffer.sbumpc();
+        return true;
+      }
+      line += Traits::to_char_type(c);
+    }
+  }
+
   std::string path_;
   std::ifstream in_;
   std::size_t line_number_ = 0;
@@ -119,12 +118,13 @@ public:
       double number;
       if (parse_double(name, number))
         throw Input_error(path, header_line_,
-                          "missing header: the first line '" + line +
-                              "' holds numbers; expected column names such as x,y,f");
+                          "missing header: the first line " + quote_input(line) +
+                              " holds numbers; expected column names such as x,y,f");
       if (name.empty())
         throw Input_error(path, header_line_, "empty column name in the header");
       if (!seen.insert(name).second)
-        throw Input_error(path, header_line_, "column '" + name + "' appears twice in the header");
+        throw Input_error(path, header_line_,
+                          "column " + quote_input(name) + " appears twice in the header");
     }
   }
 
@@ -142,10 +142,18 @@ public:
   /// Throws an error naming every column outside `known`.
   void reject_unknown_columns(const std::set<std::string>& known,
                               const std::string& expected) const {
+    // at most five named, so that a binary file read as CSV still gives a short message
     std::vector<std::string> unknown;
+    std::size_t more = 0;
     for (const std::string& name : columns_)
-      if (!known.count(name))
-        unknown.push_back("'" + name + "'");
+      if (!known.count(name)) {
+        if (unknown.size() < 5)
+          unknown.push_back(quote_input(name));
+        else
+          ++more;
+      }
+    if (more > 0)
+      unknown.push_back("and " + std::to_string(more) + " more");
     if (!unknown.empty())
       throw Input_error(path(), header_line_,
                         std::string(unknown.size() == 1 ? "unknown column " : "unknown columns ") +
@@ -161,18 +169,15 @@ public:
     if (fields.size() != columns_.size())
       throw Input_error(path(), lines_.line_number(),
                         std::to_string(fields.size()) + " fields, expected " +
-                            std::to_string(columns_.size()) + " (" + join(columns_, ",") + ")");
+                            std::to_string(columns_.size()) + " (" +
+                            quote_input(join(columns_, ","), 80) + ")");
     values.resize(fields.size());
     for (std::size_t i = 0; i < fields.size(); ++i) {
-      if (!parse_double(fields[i], values[i]))
+      const Number_status status = parse_decimal(fields[i], values[i]);
+      if (status != Number_status::ok)
         throw Input_error(path(), lines_.line_number(),
-                          (fields[i].empty() ? std::string("empty field")
-                                             : "'" + fields[i] + "' is not a number") +
-                              " (column " + columns_[i] + ")");
-      if (!std::isfinite(values[i]))
-        throw Input_error(path(), lines_.line_number(),
-                          "'" + fields[i] + "' is not a finite number (column " + columns_[i] +
-                              ")");
+                          number_problem(fields[i], status) + " (column " + std::to_string(i + 1) +
+                              ", " + quote_input(columns_[i]) + ")");
     }
     return true;
   }
@@ -194,11 +199,12 @@ struct Row_origin {
   }
 };
 
-/// Writes a CSV file; errors (unwritable path, full disk) name the file.
+/// Writes a CSV file, complete or not at all (see Staged_output); errors (unwritable path, full
+/// disk) name the file.
 class Csv_writer {
 public:
   Csv_writer(const std::string& path, const std::vector<std::string>& columns)
-      : path_(path), out_(path) {
+      : file_(path), out_(file_.path()) {
     if (!out_)
       throw Input_error("cannot write " + path + ": " + std::strerror(errno));
     out_ << join(columns, ",") << '\n';
@@ -211,11 +217,12 @@ public:
   void close() {
     out_.close();
     if (!out_)
-      throw Input_error("cannot write " + path_ + ": write failed");
+      throw Input_error("cannot write " + file_.final_path() + ": write failed");
+    file_.commit();
   }
 
 private:
-  std::string path_;
+  Staged_output file_;
   std::ofstream out_;
 };
 

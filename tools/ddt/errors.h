@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace ddt {
 
@@ -18,6 +19,17 @@ public:
       : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
                            message) {}
 };
+
+/// A piece of the user's input for a message, in quotes and cut to a readable length (a malformed
+/// file may hold megabytes on one line); control characters are shown as '?'.
+inline std::string quote_input(std::string_view text, std::size_t max_length = 40) {
+  const bool cut = text.size() > max_length;
+  std::string out = "'";
+  for (char c : text.substr(0, max_length))
+    out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+  out += cut ? "...' (" + std::to_string(text.size()) + " characters)" : "'";
+  return out;
+}
 
 } // namespace ddt
 

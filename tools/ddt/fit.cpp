@@ -62,6 +62,8 @@ const char* status_name(DDT::Gradient_estimation_status status) {
     return "degenerate_neighbourhood";
   case DDT::Gradient_estimation_status::singular_system:
     return "singular_system";
+  case DDT::Gradient_estimation_status::non_finite_result:
+    return "non_finite_result";
   }
   return "unknown";
 }
@@ -151,6 +153,9 @@ const char* const input_text =
     "  Without fx,fy(,fz) (x,y,f or x,y,z,f) the gradients must be estimated (--gradients\n"
     "  local, global-energy, global-curvature or tangent-plane). Exact duplicate sites are an\n"
     "  error (never merged).\n"
+    "  Sites whose extent is outside [2^-40, 2^40] are scaled internally by a power of two (exact:\n"
+    "  every decision is the same); all outputs are in input units. Data that cannot be scaled\n"
+    "  exactly, an energy above the largest double and non-finite spline values are errors.\n"
     "\n";
 
 const char* const options_text =
@@ -193,6 +198,8 @@ const char* const options_text =
     "                          property 'value' (kept by .ply only); parametric mode as the\n"
     "                          spline surface itself\n"
     "  --subdivisions K        each triangle is sampled as K^2 triangles (default 8)\n"
+    "  --allow-large-output    write a grid or sampled mesh of more than 10^7 points or\n"
+    "                          triangles (refused by default: a typo should not fill the disk)\n"
     "  --triangles-out FILE    write the triangulation used, in the --triangles format\n"
     "                          (counter-clockwise in the plane; a given triangulation that\n"
     "                          ddt fit keeps, and meshes in R^3, in the orientation given)\n"
@@ -354,7 +361,7 @@ Fit_options parse_fit_options(const std::string& command, const std::vector<std:
       "--max-swaps",     "--reestimate",   "--maximum-normal-angle"};
   if (command == "fit")
     with_value.insert("--triangulation");
-  const Options options(program, args, with_value, {});
+  const Options options(program, args, with_value, {"--allow-large-output"});
   Fit_options o;
   o.command = command;
   if (!options.has("--input"))
@@ -390,7 +397,10 @@ Fit_options parse_fit_options(const std::string& command, const std::vector<std:
     throw Input_error("linear extrapolation needs the Delaunay triangulation (drop --triangles)");
   options.require_together("--grid", "--grid-out");
   options.require_together("--query", "--query-out");
-  o.grid = options.get_integer("--grid", 2, 10000, 0);
+  o.grid = options.get_integer("--grid", 2, 100000, 0);
+  o.allow_large_output = options.has("--allow-large-output");
+  check_output_size(std::uint64_t(o.grid) * o.grid, "grid points",
+                    "--grid " + std::to_string(o.grid), o.allow_large_output);
   o.grid_out = options.get("--grid-out");
   o.query = options.get("--query");
   o.query_out = options.get("--query-out");
@@ -580,6 +590,41 @@ void check_distinct_sites(const Sites& sites) {
                         std::to_string(duplicates) + " duplicate(s) in all)");
 }
 
+/// The extent of the bounding box, halved (the full difference of two doubles may overflow).
+double half_extent(const std::vector<Point_3>& points) {
+  const CGAL::Bbox_3 box = CGAL::bbox_3(points.begin(), points.end());
+  double half = 0;
+  for (int i = 0; i < 3; ++i)
+    half = std::max(half, box.max(i) / 2 - box.min(i) / 2);
+  return half;
+}
+
+/// x * 2^exponent, or nothing if that is not exact (overflow or underflow).
+std::optional<double> exactly_scaled(double x, int exponent) {
+  const double scaled = std::ldexp(x, exponent);
+  if (!std::isfinite(scaled) || std::ldexp(scaled, -exponent) != x)
+    return std::nullopt;
+  return scaled;
+}
+
+/// Whether every value scales exactly by 2^exponent.
+bool values_scale_exactly(const std::vector<double>& values, int exponent) {
+  for (double f : values)
+    if (!exactly_scaled(f, exponent))
+      return false;
+  return true;
+}
+
+[[noreturn]] void refuse_scaling(const Sites& sites, std::size_t row, const std::string& what,
+                                 double x, int exponent, double extent) {
+  throw Input_error(sites.origin.line(row), 0,
+                    what + " " + format_double(x) + " cannot be scaled exactly by 2^" +
+                        std::to_string(exponent) + ", which the extent of the sites (" +
+                        format_double(extent) +
+                        ") needs to keep the arithmetic in the range of double precision: the "
+                        "data span too many orders of magnitude");
+}
+
 /// What every mode provides to the common output stage. `evaluate(q, s, d2)` writes the value(s)
 /// at q to s and the squared distance from q to the triangulation to d2; false if q is outside.
 struct Fitted {
@@ -592,6 +637,42 @@ struct Fitted {
   std::function<void(Mesh&, std::size_t)> sample;
 };
 
+/// A spline value at the input point q, in input units; a value that is not finite is an error.
+double input_value(const Sites& sites, double value, const Point_3& q) {
+  const double f = sites.scaling.value_to_input(value);
+  if (!std::isfinite(f))
+    throw Input_error(sites.origin.path, 0,
+                      "the spline's value at " + format_point(q, sites.mode) +
+                          " is not a finite double (the data overflow double precision there)");
+  return f;
+}
+
+/// A query point in the units of the scaled sites; nothing if it is not finite there (a query
+/// so far from the sites that it is outside the triangulation whatever the data).
+std::optional<Point_3> scaled_query(const Sites& sites, const Point_3& q) {
+  const Scaling& s = sites.scaling;
+  const Point_3 scaled(s.coordinate_from_input(q.x()), s.coordinate_from_input(q.y()),
+                       s.coordinate_from_input(q.z()));
+  if (!std::isfinite(scaled.x()) || !std::isfinite(scaled.y()) || !std::isfinite(scaled.z()))
+    return std::nullopt;
+  return scaled;
+}
+
+/// Brings a sampled mesh back to input units; `height_field`: z is a value (planar data).
+void sampled_mesh_to_input(const Sites& sites, bool height_field, Mesh& mesh) {
+  const Scaling& s = sites.scaling;
+  for (Vertex_index v : mesh.vertices()) {
+    const Point_3& p = mesh.point(v);
+    const Point_3 input(s.coordinate_to_input(p.x()), s.coordinate_to_input(p.y()),
+                        height_field ? s.value_to_input(p.z()) : s.coordinate_to_input(p.z()));
+    if (!std::isfinite(input.x()) || !std::isfinite(input.y()) || !std::isfinite(input.z()))
+      throw Input_error(sites.origin.path, 0,
+                        "the sampled spline surface is not finite (the data overflow double "
+                        "precision)");
+    mesh.point(v) = input;
+  }
+}
+
 double grid_coordinate(double low, double high, std::size_t i, std::size_t n) {
   return i + 1 == n ? high
                     : low + (high - low) * static_cast<double>(i) / static_cast<double>(n - 1);
@@ -601,25 +682,32 @@ Json_object evaluate_grid(const Fit_options& o, const Sites& sites, const Fitted
                           std::size_t& outside, Timings& timings) {
   const CGAL::Bbox_3 box = CGAL::bbox_3(sites.points.begin(), sites.points.end());
   const std::size_t n = o.grid;
+  // the grid of the scaled sites' box, in input units (the same grid when nothing is scaled)
+  const Scaling& scaling = sites.scaling;
+  auto grid_x = [&](std::size_t i) {
+    return scaling.coordinate_to_input(grid_coordinate(box.xmin(), box.xmax(), i, n));
+  };
+  auto grid_y = [&](std::size_t j) {
+    return scaling.coordinate_to_input(grid_coordinate(box.ymin(), box.ymax(), j, n));
+  };
   Csv_writer out(o.grid_out, {"x", "y", "s"});
   std::vector<double> row(n);
   std::size_t grid_outside = 0;
   for (std::size_t j = 0; j < n; ++j) {
-    const double y = grid_coordinate(box.ymin(), box.ymax(), j, n);
+    const double y = grid_y(j);
     const Stopwatch watch;
     // serpentine order: each query starts next to the previous one, so point location walks little
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t i = j % 2 == 0 ? k : n - 1 - k;
       double squared_distance;
-      if (!fitted.evaluate(Point_3(grid_coordinate(box.xmin(), box.xmax(), i, n), y, 0), &row[i],
-                           squared_distance)) {
+      if (!fitted.evaluate(Point_3(grid_x(i), y, 0), &row[i], squared_distance)) {
         row[i] = std::numeric_limits<double>::quiet_NaN();
         ++grid_outside;
       }
     }
     timings.evaluation += watch.seconds();
     for (std::size_t i = 0; i < n; ++i)
-      out.write_row({grid_coordinate(box.xmin(), box.xmax(), i, n), y, row[i]});
+      out.write_row({grid_x(i), y, row[i]});
   }
   out.close();
   outside += grid_outside;
@@ -627,10 +715,10 @@ Json_object evaluate_grid(const Fit_options& o, const Sites& sites, const Fitted
       .add("n", n)
       .add("points", n * n)
       .add("outside", grid_outside)
-      .add("xmin", box.xmin())
-      .add("xmax", box.xmax())
-      .add("ymin", box.ymin())
-      .add("ymax", box.ymax())
+      .add("xmin", scaling.coordinate_to_input(box.xmin()))
+      .add("xmax", scaling.coordinate_to_input(box.xmax()))
+      .add("ymin", scaling.coordinate_to_input(box.ymin()))
+      .add("ymax", scaling.coordinate_to_input(box.ymax()))
       .add("file", o.grid_out);
 }
 
@@ -689,14 +777,10 @@ Json_object evaluate_queries(const Fit_options& o, const Sites& sites, const Fit
 }
 
 void write_triangles(const std::string& path, const std::vector<Triangle>& triangles) {
-  std::ofstream out(path);
-  if (!out)
-    throw Input_error("cannot write " + path);
+  std::string text;
   for (const Triangle& t : triangles)
-    out << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
-  out.close();
-  if (!out)
-    throw Input_error("cannot write " + path + ": write failed");
+    text += std::to_string(t[0]) + ' ' + std::to_string(t[1]) + ' ' + std::to_string(t[2]) + '\n';
+  write_text_file(path, text);
 }
 
 /// The output stage shared by all modes: energy, grid, queries, sampled mesh, report.
@@ -734,6 +818,10 @@ void finish(const Fit_options& o, const Sites& sites, const Fitted& fitted, Timi
   report.add("outside_queries", outside);
 
   if (!o.mesh_out.empty()) {
+    check_output_size(std::uint64_t(fitted.triangles.size()) * o.subdivisions * o.subdivisions,
+                      "triangles", "--subdivisions " + std::to_string(o.subdivisions) + " on " +
+                          std::to_string(fitted.triangles.size()) + " triangles",
+                      o.allow_large_output);
     Mesh sampled;
     watch = Stopwatch();
     fitted.sample(sampled, o.subdivisions);
@@ -761,11 +849,7 @@ void finish(const Fit_options& o, const Sites& sites, const Fitted& fitted, Timi
     std::cout << text;
     return;
   }
-  std::ofstream out(o.report);
-  out << text;
-  out.close();
-  if (!out)
-    throw Input_error("cannot write " + o.report + ": " + std::strerror(errno));
+  write_text_file(o.report, text);
 }
 
 /// Receives the estimated gradients of the planar vertices, stored by row.
@@ -783,6 +867,82 @@ struct Row_gradient_map {
 typedef DDT::Clough_tocher_interpolant_2<Planar_triangulation, Planar_row_map<double>,
                                          Planar_row_map<Vector_2>>
     Planar_interpolant;
+
+} // namespace
+
+void scale_sites(Sites& sites) {
+  const double half = half_extent(sites.points), extent = 2 * half; // may be inf
+  if (!(half > 0) || (half >= std::ldexp(1.0, -41) && half <= std::ldexp(1.0, 39)))
+    return;
+  // scaled extent in [1, 4); an even exponent keeps square roots exact images too:
+  // sqrt(4^k x) = 2^k sqrt(x)
+  int c = std::ilogb(half) + 1;
+  if (c % 2 != 0)
+    --c;
+  std::vector<Point_3> points;
+  for (std::size_t i = 0; i < sites.points.size(); ++i) {
+    double x[3];
+    for (int k = 0; k < 3; ++k) {
+      const std::optional<double> scaled = exactly_scaled(sites.points[i][k], -c);
+      if (!scaled)
+        refuse_scaling(sites, i, std::string("coordinate ") + "xyz"[k], sites.points[i][k], -c,
+                       extent);
+      x[k] = *scaled;
+    }
+    points.emplace_back(x[0], x[1], x[2]);
+  }
+  // Values scale with the coordinates when they can (gradients, angles and energies are then
+  // unchanged); otherwise the gradients take the whole factor.
+  const int v = sites.mode == Mode::parametric || values_scale_exactly(sites.values, -c) ? c : 0;
+  for (std::size_t i = 0; i < sites.values.size(); ++i) {
+    sites.values[i] = *exactly_scaled(sites.values[i], -v);
+    double g[3];
+    for (int k = 0; k < 3; ++k) {
+      const std::optional<double> scaled = exactly_scaled(sites.gradients[i][k], c - v);
+      if (!scaled)
+        refuse_scaling(sites, i, std::string("gradient component f") + "xyz"[k],
+                       sites.gradients[i][k], c - v, extent);
+      g[k] = *scaled;
+    }
+    sites.gradients[i] = Vector_3(g[0], g[1], g[2]);
+  }
+  sites.points = std::move(points);
+  sites.scaling.coordinate_exponent = c;
+  sites.scaling.value_exponent = v;
+}
+
+double input_energy(const Sites& sites, double energy) {
+  const double e = sites.scaling.energy_to_input(energy);
+  if (std::isfinite(e))
+    return e;
+  const std::string message = "the thin-plate energy of the spline exceeds the largest double (" +
+                              format_double(std::numeric_limits<double>::max()) +
+                              "): the values or gradients are too large for the extent of the "
+                              "sites";
+  if (sites.origin.path.empty())
+    throw Input_error(message);
+  throw Input_error(sites.origin.path, 0, message);
+}
+
+namespace {
+
+bool is_finite(const Vector_2& g) { return std::isfinite(g.x()) && std::isfinite(g.y()); }
+bool is_finite(const Vector_3& g) {
+  return std::isfinite(g.x()) && std::isfinite(g.y()) && std::isfinite(g.z());
+}
+
+/// Whatever an estimator reports, a gradient that is not finite is never `ok`: all gradients
+/// become zero and the status says so (the fallback documented for `non_finite_result`).
+template <class Vector>
+DDT::Gradient_estimation_status finite_or_zero(DDT::Gradient_estimation_status status,
+                                               std::vector<Vector>& gradients) {
+  for (const Vector& g : gradients)
+    if (!is_finite(g)) {
+      std::fill(gradients.begin(), gradients.end(), CGAL::NULL_VECTOR);
+      return DDT::Gradient_estimation_status::non_finite_result;
+    }
+  return status;
+}
 
 } // namespace
 
@@ -818,6 +978,7 @@ DDT::Gradient_estimation_status estimate_planar_gradients(Gradient_mode mode,
     CGAL_assertion(false); // rejected by read_sites()
     break;
   }
+  status = finite_or_zero(status, gradients);
   warn_about_status(mode, status);
   return status;
 }
@@ -894,25 +1055,29 @@ void vertex_normal_projectors(const Mesh& mesh, std::vector<std::array<Vector_3,
 DDT::Gradient_estimation_status tangent_plane_gradients(const Mesh& mesh, const Sites& sites,
                                                         std::vector<Vector_3>& gradients) {
   gradients.assign(sites.points.size(), Vector_3(0, 0, 0));
-  const DDT::Gradient_estimation_status status = DDT::estimate_gradients_tangent_plane(
-      mesh, Mesh_row_map<double>{&sites.values},
-      boost::make_iterator_property_map(gradients.begin(), get(CGAL::vertex_index, mesh)));
+  const DDT::Gradient_estimation_status status = finite_or_zero(
+      DDT::estimate_gradients_tangent_plane(
+          mesh, Mesh_row_map<double>{&sites.values},
+          boost::make_iterator_property_map(gradients.begin(), get(CGAL::vertex_index, mesh))),
+      gradients);
   warn_about_status(Gradient_mode::tangent_plane, status);
   return status;
 }
 
 double planar_energy(const Planar_triangulation& tr, const Sites& sites,
                      const std::vector<Vector_2>& gradients) {
-  return Planar_interpolant(tr, Planar_row_map<double>{&sites.values},
-                            Planar_row_map<Vector_2>{&gradients})
-      .thin_plate_energy();
+  return input_energy(sites, Planar_interpolant(tr, Planar_row_map<double>{&sites.values},
+                                                Planar_row_map<Vector_2>{&gradients})
+                                 .thin_plate_energy());
 }
 
 double scalar_mesh_energy(const Mesh& mesh, const Sites& sites,
                           const std::vector<Vector_3>& gradients) {
-  return DDT::Clough_tocher_interpolant_3<Mesh, Mesh_row_map<double>, Mesh_row_map<Vector_3>>(
-             mesh, Mesh_row_map<double>{&sites.values}, Mesh_row_map<Vector_3>{&gradients})
-      .thin_plate_energy();
+  return input_energy(
+      sites,
+      DDT::Clough_tocher_interpolant_3<Mesh, Mesh_row_map<double>, Mesh_row_map<Vector_3>>(
+          mesh, Mesh_row_map<double>{&sites.values}, Mesh_row_map<Vector_3>{&gradients})
+          .thin_plate_energy());
 }
 
 std::vector<std::array<double, 3>> coordinates_of(const std::vector<Point_3>& points) {
@@ -949,25 +1114,42 @@ void fit_mesh(const Fit_options& o, const Sites& sites, const Mesh& mesh,
   fitted.triangles = triangles_of(mesh);
   fitted.value_columns = sites.mode == Mode::parametric ? std::vector<std::string>{"sx", "sy", "sz"}
                                                         : std::vector<std::string>{"s"};
-  fitted.energy = [&] { return interpolant.thin_plate_energy(); };
+  fitted.energy = [&] { return input_energy(sites, interpolant.thin_plate_energy()); };
   fitted.evaluate = [&](const Point_3& q, double* s, double& squared_distance) {
-    const typename Interpolant::Location location = interpolant.locate(q);
-    squared_distance = location.squared_distance;
-    // planar data: a query off the triangulation (its closest point is elsewhere) is outside
-    if (sites.mode == Mode::planar && squared_distance != 0)
+    const std::optional<Point_3> scaled = scaled_query(sites, q);
+    if (!scaled)
+      throw Input_error(o.query, 0,
+                        "query " + format_point(q, sites.mode) +
+                            " is too far from the sites for double precision");
+    const typename Interpolant::Location location = interpolant.locate(*scaled);
+    squared_distance = std::ldexp(CGAL::to_double(location.squared_distance),
+                                  2 * sites.scaling.coordinate_exponent);
+    // planar data: a query off the triangulation (its closest point is elsewhere) is outside;
+    // decided in scaled units, where the distance cannot have underflowed to zero
+    if (sites.mode == Mode::planar && location.squared_distance != 0)
       return false;
     store(interpolant.value(location.face, location.point), s);
+    for (std::size_t k = 0; k < fitted.value_columns.size(); ++k)
+      s[k] = input_value(sites, s[k], q);
     return true;
   };
   fitted.sample = [&](Mesh& out, std::size_t k) {
     interpolant.sample(out, k);
-    if (sites.mode != Mode::planar)
+    if (sites.mode != Mode::planar) {
+      sampled_mesh_to_input(sites, false, out);
+      if (sites.mode == Mode::surface) {
+        auto sampled = out.property_map<Vertex_index, double>("v:value").first;
+        for (Vertex_index v : out.vertices())
+          sampled[v] = input_value(sites, sampled[v], out.point(v));
+      }
       return;
+    }
     // planar data: the height field (x, y, s) instead of points of z = 0 carrying values
     auto sampled = out.property_map<Vertex_index, double>("v:value").first;
     for (Vertex_index v : out.vertices())
       out.point(v) = Point_3(out.point(v).x(), out.point(v).y(), sampled[v]);
     out.remove_property_map(sampled);
+    sampled_mesh_to_input(sites, true, out);
   };
   finish(o, sites, fitted, timings, optimization);
 }
@@ -981,9 +1163,11 @@ double parametric_mesh_energy(const Mesh& mesh,
     coordinates.push_back({{mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()}});
   typedef std::array<double, 3> Value;
   typedef std::array<Vector_3, 3> Gradient;
-  return DDT::Clough_tocher_interpolant_3<Mesh, Mesh_row_map<Value>, Mesh_row_map<Gradient>>(
-             mesh, Mesh_row_map<Value>{&coordinates}, Mesh_row_map<Gradient>{&projectors})
-      .thin_plate_energy();
+  // the values are the (scaled) coordinates themselves: the energy needs no unscaling
+  return input_energy(
+      Sites(), DDT::Clough_tocher_interpolant_3<Mesh, Mesh_row_map<Value>, Mesh_row_map<Gradient>>(
+                   mesh, Mesh_row_map<Value>{&coordinates}, Mesh_row_map<Gradient>{&projectors})
+                   .thin_plate_energy());
 }
 
 void fit_planar(const Fit_options& o, const Sites& sites, const Planar_triangulation& tr,
@@ -1000,15 +1184,26 @@ void fit_planar(const Fit_options& o, const Sites& sites, const Planar_triangula
   fitted.gradient_status = status;
   fitted.triangles = triangles_of(tr);
   fitted.value_columns = {"s"};
-  fitted.energy = [&] { return interpolant.thin_plate_energy(); };
+  fitted.energy = [&] { return input_energy(sites, interpolant.thin_plate_energy()); };
   fitted.evaluate = [&](const Point_3& q, double* s, double& squared_distance) {
     squared_distance = 0;
-    const std::optional<double> value = interpolant.value(Point_2(q.x(), q.y()), hint);
+    const std::optional<Point_3> scaled = scaled_query(sites, q);
+    if (!scaled) { // far outside the convex hull
+      if (o.extrapolation == DDT::Extrapolation::none)
+        return false;
+      throw Input_error(o.query, 0,
+                        "query " + format_point(q, sites.mode) +
+                            " is too far from the sites to extrapolate in double precision");
+    }
+    const std::optional<double> value = interpolant.value(Point_2(scaled->x(), scaled->y()), hint);
     if (value)
-      *s = *value;
+      *s = input_value(sites, *value, q);
     return bool(value);
   };
-  fitted.sample = [&](Mesh& mesh, std::size_t k) { interpolant.sample(mesh, k); };
+  fitted.sample = [&](Mesh& mesh, std::size_t k) {
+    interpolant.sample(mesh, k);
+    sampled_mesh_to_input(sites, true, mesh);
+  };
   finish(o, sites, fitted, timings, optimization);
 }
 
@@ -1094,7 +1289,7 @@ int fit_command(const std::string& command, const std::vector<std::string>& args
       return 0;
     }
   const Fit_options o = parse_fit_options(command, args);
-  const Sites sites = read_sites(o);
+  Sites sites = read_sites(o);
   if (sites.mode != Mode::planar && o.triangles.empty())
     throw Input_error(o.input, sites.header_line,
                       "surface data needs --triangles FILE (the header has a column z)");
@@ -1102,6 +1297,7 @@ int fit_command(const std::string& command, const std::vector<std::string>& args
     throw Input_error(o.input, sites.header_line,
                       "--grid needs planar data (x,y,...), but the header has a column z");
   check_distinct_sites(sites);
+  scale_sites(sites);
   if (o.optimization.enabled)
     optimize_and_fit(o, sites);
   else if (o.triangles.empty())

@@ -7,6 +7,7 @@
 
 #include "errors.h"
 #include "json_report.h"
+#include "output_files.h"
 #include "stopwatch.h"
 #include "triangles.h"
 
@@ -21,6 +22,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <fstream>
 #include <optional>
@@ -112,6 +114,7 @@ struct Fit_options {
   std::string extrapolation_name = "none";
   DDT::Extrapolation extrapolation = DDT::Extrapolation::none;
   std::size_t grid = 0, subdivisions = 8;
+  bool allow_large_output = false; // outputs beyond default_output_limit
   Optimization_options optimization;
 };
 
@@ -119,6 +122,24 @@ struct Fit_options {
 Fit_options parse_fit_options(const std::string& command, const std::vector<std::string>& args);
 /// The --help text of `ddt <command>`.
 std::string fit_usage(const std::string& command);
+
+/// How the stored sites relate to the input: coordinates times 2^-coordinate_exponent, values
+/// times 2^-value_exponent, gradients times 2^(coordinate_exponent - value_exponent). Both are
+/// zero unless the extent of the sites is far from 1 (see scale_sites()). A product with a power
+/// of two is exact in binary floating point, so every orientation, in-circle and energy
+/// comparison is the same as on the input; with equal exponents (the rule) gradients, angles and
+/// energies are unchanged too, and the double computations are exact images of the unscaled ones.
+struct Scaling {
+  int coordinate_exponent = 0;
+  int value_exponent = 0;
+  double coordinate_to_input(double x) const { return std::ldexp(x, coordinate_exponent); }
+  double coordinate_from_input(double x) const { return std::ldexp(x, -coordinate_exponent); }
+  double value_to_input(double f) const { return std::ldexp(f, value_exponent); }
+  /// E = integral of squared second derivatives over the area: E_input = E x 2^(2 (v - c)).
+  double energy_to_input(double e) const {
+    return std::ldexp(e, 2 * (value_exponent - coordinate_exponent));
+  }
+};
 
 /// The sites and their data. Planar sites have z = 0 and gradients (fx, fy, 0), so that the
 /// same points serve the Delaunay triangulation and a mesh in the plane z = 0.
@@ -129,10 +150,20 @@ struct Sites {
   std::vector<Point_3> points;
   std::vector<double> values;      // empty in parametric mode
   std::vector<Vector_3> gradients; // empty in parametric mode
+  Scaling scaling;                 // identity unless scale_sites() changed the data
 };
 
 /// Reads the sites and checks them against the options (mode, gradients, criterion, ...).
 Sites read_sites(const Fit_options& o);
+
+/// Scales the sites by powers of two when the extent of their bounding box is outside
+/// [2^-40, 2^40] (squared distances and the energy's fourth powers would overflow or underflow
+/// there): to an extent in [1, 4). A range that cannot be scaled exactly is an Input_error.
+void scale_sites(Sites& sites);
+
+/// The energy of the scaled spline in input units; an energy that is not a finite double (it
+/// exceeds the largest double) is an Input_error.
+double input_energy(const Sites& sites, double energy);
 
 struct Timings {
   double triangulation = 0, gradients = 0, optimization = 0, energy = 0, evaluation = 0,
@@ -198,13 +229,15 @@ void fit_parametric_mesh(const Fit_options& o, const Sites& sites, const Mesh& m
 /// The coordinates of the points as vector-valued data (by row).
 std::vector<std::array<double, 3>> coordinates_of(const std::vector<Point_3>& points);
 
-/// Writes a mesh (OFF, PLY or OBJ by extension) with full precision; an unwritable path is an
-/// Input_error naming it.
+/// Writes a mesh (OFF, PLY or OBJ by extension) with full precision, complete or not at all; an
+/// unwritable path is an Input_error naming it.
 template <class M> void write_mesh(const std::string& path, const M& mesh) {
+  Staged_output file(path);
   // probe first: CGAL's writer would add its own message on stderr for an unwritable path
-  if (!std::ofstream(path) ||
-      !CGAL::IO::write_polygon_mesh(path, mesh, CGAL::parameters::stream_precision(17)))
+  if (!std::ofstream(file.path()) ||
+      !CGAL::IO::write_polygon_mesh(file.path(), mesh, CGAL::parameters::stream_precision(17)))
     throw Input_error("cannot write " + path);
+  file.commit();
 }
 
 /// The thin-plate energy of the planar spline on `tr` (gradients by row).

@@ -1,11 +1,13 @@
 // The ddt program: dispatches to its subcommands and turns every error into a message and an exit
-// status (0 success, 2 bad usage or input, 1 internal error), never a crash.
+// status (0 success, 2 bad usage or input, out of memory included; 1 internal error), never a
+// crash.
 #include "errors.h"
 #include "fit.h"
 #include "reconstruct.h"
 
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,13 @@ int main(int argc, char** argv) {
     throw ddt::Input_error("unknown command '" + command + "' (see ddt --help)");
   } catch (const ddt::Input_error& e) {
     std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::bad_alloc&) {
+    // the input or the outputs asked for are too large for this machine: the user can change
+    // that, so it is not an internal error (outputs written so far were complete; see
+    // output_files.h)
+    std::cerr << "error: out of memory (the input, or the outputs asked for, are too large for "
+                 "this machine's memory)\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << '\n';

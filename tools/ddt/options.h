@@ -22,7 +22,8 @@ public:
     for (std::size_t i = 0; i < args.size(); ++i) {
       const std::string& arg = args[i];
       if (arg.size() < 3 || arg.compare(0, 2, "--") != 0)
-        throw Input_error("unexpected argument '" + arg + "' (see " + command + " --help)");
+        throw Input_error("unexpected argument " + quote_input(arg) + " (see " + command +
+                          " --help)");
       std::string name = arg, value;
       const std::size_t equal = arg.find('=');
       const bool inline_value = equal != std::string::npos;
@@ -32,7 +33,7 @@ public:
       }
       if (flags.count(name)) {
         if (inline_value)
-          throw Input_error("option " + name + " takes no value");
+          throw Input_error("option " + quote_input(name) + " takes no value");
       } else if (with_value.count(name)) {
         if (!inline_value) {
           if (i + 1 == args.size() || args[i + 1].compare(0, 2, "--") == 0)
@@ -42,8 +43,8 @@ public:
         if (value.empty())
           throw Input_error("option " + name + " needs a value");
       } else {
-        throw Input_error("unknown option '" + name + "' for " + command + " (see " + command +
-                          " --help)");
+        throw Input_error("unknown option " + quote_input(name) + " for " + command + " (see " +
+                          command + " --help)");
       }
       if (!values_.emplace(name, value).second)
         throw Input_error("option " + name + " is given twice");
@@ -65,7 +66,7 @@ public:
     const std::string range =
         "an integer between " + std::to_string(low) + " and " + std::to_string(high);
     if (text.find_first_not_of("0123456789") != std::string::npos || text.size() > 9)
-      throw Input_error("option " + name + " needs " + range + ", got '" + text + "'");
+      throw Input_error("option " + name + " needs " + range + ", got " + quote_input(text));
     const std::size_t n = std::strtoul(text.c_str(), nullptr, 10);
     if (n < low || n > high)
       throw Input_error("option " + name + " needs " + range + ", got " + text);

@@ -7,8 +7,11 @@
 
 #include "csv.h"
 #include "errors.h"
+#include "off_reader.h"
+#include "ply_reader.h"
 
-#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <algorithm>
 #include <cctype>
@@ -29,6 +32,7 @@ template <class Point_3> struct Point_cloud {
   std::string path;
   std::size_t ignored_faces = 0;
   bool ignored_normals = false;
+  std::vector<std::string> ignored; // what else the file holds that is not used
 
   std::string where(std::size_t i) const {
     return lines.empty()
@@ -68,10 +72,9 @@ template <class Point_3> Point_cloud<Point_3> read_point_cloud(const std::string
       double c[3];
       for (std::size_t k = 0; k < words.size(); ++k) {
         double value;
-        if (!parse_double(words[k], value))
-          throw Input_error(path, lines.line_number(), "'" + words[k] + "' is not a number");
-        if (!std::isfinite(value))
-          throw Input_error(path, lines.line_number(), "'" + words[k] + "' is not a finite number");
+        const Number_status status = parse_decimal(words[k], value);
+        if (status != Number_status::ok)
+          throw Input_error(path, lines.line_number(), number_problem(words[k], status));
         if (k < 3)
           c[k] = value;
       }
@@ -93,15 +96,12 @@ template <class Point_3> Point_cloud<Point_3> read_point_cloud(const std::string
       cloud.lines.push_back(csv.line_number());
     }
   } else if (extension == "off" || extension == "ply") {
-    std::vector<std::vector<std::size_t>> faces;
-    // CGAL's reader prints its own diagnostics on failure; ours names the file.
-    if (!CGAL::IO::read_polygon_soup(path, cloud.points, faces))
-      throw Input_error(path, 0, "cannot read the " + extension + " file (malformed?)");
-    cloud.ignored_faces = faces.size();
-    for (std::size_t i = 0; i < cloud.points.size(); ++i)
-      for (int k = 0; k < 3; ++k)
-        if (!std::isfinite(CGAL::to_double(cloud.points[i][k])))
-          throw Input_error(cloud.where(i) + ": coordinate is not a finite number");
+    Polygon_soup soup = extension == "off" ? read_off(path) : read_ply(path);
+    cloud.points.reserve(soup.points.size());
+    for (const std::array<double, 3>& p : soup.points)
+      cloud.points.emplace_back(p[0], p[1], p[2]);
+    cloud.ignored_faces = soup.faces.size();
+    cloud.ignored = std::move(soup.ignored);
   } else {
     throw Input_error(path, 0,
                       "unknown point cloud format '." + extension +
@@ -122,6 +122,39 @@ template <class Point_3> Point_cloud<Point_3> read_point_cloud(const std::string
       throw Input_error(cloud.where(order[k]) + ": the same point as " + cloud.where(order[k - 1]) +
                         " (remove duplicate samples: every sample becomes a vertex)");
   return cloud;
+}
+
+/// A triangle mesh of a true surface (`--reference`): an OFF or PLY file whose faces are all
+/// triangles. Non-manifold or inconsistently oriented soups are made a mesh by CGAL's
+/// orient_polygon_soup (which duplicates the vertices it must); degenerate faces are an error.
+template <class Mesh> Mesh read_reference_mesh(const std::string& path) {
+  const std::string extension = lowercase_extension(path);
+  if (extension != "off" && extension != "ply")
+    throw Input_error(path, 0, "unknown mesh format '." + extension + "' (expected .off or .ply)");
+  Polygon_soup soup = extension == "off" ? read_off(path) : read_ply(path);
+  if (soup.faces.empty())
+    throw Input_error(path, 0, "no faces: a reference surface must be a triangle mesh");
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+    const std::vector<std::size_t>& t = soup.faces[f];
+    if (t.size() != 3)
+      throw Input_error(path + ": face " + std::to_string(f) + " has " + std::to_string(t.size()) +
+                        " corners; a reference must be a triangle mesh");
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+      throw Input_error(path + ": face " + std::to_string(f) + " repeats a vertex");
+  }
+  typedef typename boost::property_traits<
+      typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type Point;
+  std::vector<Point> points;
+  points.reserve(soup.points.size());
+  for (const std::array<double, 3>& p : soup.points)
+    points.emplace_back(p[0], p[1], p[2]);
+  if (!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(soup.faces))
+    CGAL::Polygon_mesh_processing::orient_polygon_soup(points, soup.faces);
+  Mesh mesh;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.faces, mesh);
+  if (mesh.number_of_faces() == 0)
+    throw Input_error(path, 0, "no faces could be used from the reference mesh");
+  return mesh;
 }
 
 } // namespace ddt

@@ -32,6 +32,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace ddt {
@@ -127,6 +128,7 @@ struct Reconstruct_options {
   std::size_t control_points = 0; // 0: chosen from the number of samples
   std::optional<double> smoothing, relative_smoothing;
   std::size_t surface_samples = 65;
+  bool allow_large_output = false; // outputs beyond default_output_limit
   bool quiet = false;
 };
 
@@ -188,6 +190,8 @@ const char* const reconstruct_usage_text =
     "                          that the surface converges as the samples densify)\n"
     "  --surface-samples N     samples per side of the output B-spline surface (default 65); for\n"
     "                          clough-tocher, subdivisions of each triangle (default 4)\n"
+    "  --allow-large-output    write a remesh or surface of more than 10^7 vertices or\n"
+    "                          triangles (refused by default: a typo should not fill the disk)\n"
     "\n"
     "Exit status: 0 on success, 2 on bad usage or input (closed or several surfaces, too few\n"
     "points, NaN, duplicates, ...), 1 on an internal error.\n";
@@ -217,7 +221,7 @@ Reconstruct_options parse_reconstruct_options(const std::vector<std::string>& ar
                          "--smoothing",
                          "--relative-smoothing",
                          "--surface-samples"},
-                        {"--quiet"});
+                        {"--quiet", "--allow-large-output"});
   Reconstruct_options o;
   if (!options.has("--input"))
     throw Input_error(program + " needs --input FILE (see " + program + " --help)");
@@ -230,6 +234,7 @@ Reconstruct_options parse_reconstruct_options(const std::vector<std::string>& ar
   o.report = options.get("--report");
   o.reference = options.get("--reference");
   o.quiet = options.has("--quiet");
+  o.allow_large_output = options.has("--allow-large-output");
   o.neighbours = options.get_integer("--neighbours", 3, 200, 16);
   o.weights = parse_choice(options, "--weights", weight_names);
   o.power = parse_number(options, "--power", 1, 0, 10);
@@ -280,6 +285,14 @@ Reconstruct_options parse_reconstruct_options(const std::vector<std::string>& ar
   o.surface_samples =
       options.get_integer("--surface-samples", o.surface == Surface_kind::clough_tocher ? 1 : 2,
                           4097, o.surface == Surface_kind::clough_tocher ? 4 : 65);
+  if (o.remesh == DDT::Remesh_pattern::quad_grid)
+    check_output_size(std::uint64_t(o.remesh_resolution) * o.remesh_resolution, "grid vertices",
+                      "--remesh-resolution " + std::to_string(o.remesh_resolution),
+                      o.allow_large_output);
+  if (o.surface != Surface_kind::clough_tocher)
+    check_output_size(std::uint64_t(o.surface_samples) * o.surface_samples, "surface vertices",
+                      "--surface-samples " + std::to_string(o.surface_samples),
+                      o.allow_large_output);
   for (const std::string* out : {&o.mesh_out, &o.uv_out, &o.remesh_out, &o.surface_out})
     if (!out->empty()) {
       const std::string e = lowercase_extension(*out);
@@ -295,13 +308,22 @@ Reconstruct_options parse_reconstruct_options(const std::vector<std::string>& ar
 class Stages {
 public:
   explicit Stages(bool quiet) : quiet_(quiet) {}
+  Stages(const Stages&) = delete;
+  Stages& operator=(const Stages&) = delete;
+  // A stage left by an exception ends its progress line, so that the error starts a line of its own.
+  ~Stages() {
+    if (open_ && !quiet_)
+      std::cerr << " failed\n";
+  }
   void begin(const std::string& name) {
     name_ = name;
+    open_ = true;
     watch_ = Stopwatch();
     if (!quiet_)
       std::cerr << "[" << ++count_ << "] " << name << " ..." << std::flush;
   }
   void end() {
+    open_ = false;
     const double s = watch_.seconds();
     seconds_.add(name_, s);
     memory_.add(name_, peak_memory_megabytes());
@@ -327,6 +349,7 @@ public:
 
 private:
   bool quiet_;
+  bool open_ = false;
   std::size_t count_ = 0;
   std::string name_;
   Stopwatch watch_;
@@ -409,6 +432,19 @@ int reconstruct_command(const std::vector<std::string>& args) {
               << " faces not used (the samples are the vertices)";
   if (cloud.ignored_normals && !o.quiet)
     std::cerr << "\nnote: " << o.input << ": normals not used";
+  if (!cloud.ignored.empty() && !o.quiet)
+    std::cerr << "\nnote: " << o.input << ": not used: " << join(cloud.ignored, ", ");
+  // a disk triangulation of n vertices has fewer than 2n triangles
+  if (o.surface == Surface_kind::clough_tocher)
+    check_output_size(2 * std::uint64_t(n) * o.surface_samples * o.surface_samples,
+                      "surface triangles (up to)",
+                      "--surface-samples " + std::to_string(o.surface_samples) + " on " +
+                          std::to_string(n) + " samples",
+                      o.allow_large_output);
+  // read before the pipeline runs, so that a bad reference fails in seconds, not after minutes
+  const std::optional<Mesh> reference =
+      o.reference.empty() ? std::nullopt
+                          : std::optional<Mesh>(read_reference_mesh<Mesh>(o.reference));
   stages.end();
   const CGAL::Bbox_3 box = CGAL::bbox_3(points.begin(), points.end());
   report.add("samples", n)
@@ -597,7 +633,9 @@ int reconstruct_command(const std::vector<std::string>& args) {
     // Default: lambda = 1e-6 (8 h)^4 for the knot spacing h = 1 / (c - 3), i.e. 1e-6 on an
     // 11 x 11 net and less on finer nets, so that the smoothing bias vanishes as the samples (and
     // with them the net) densify: the surface converges to the sampled one. A fixed lambda would
-    // converge to the thin-plate smoothing spline of that lambda instead.
+    // converge to the thin-plate smoothing spline of that lambda instead. lambda is a pure
+    // number: the residuals and the energy (over the unit parameter square) both scale like the
+    // square of the coordinates, so the fit does not depend on the extent of the cloud.
     const double lambda =
         o.relative_smoothing ? *o.relative_smoothing : 1e-6 * std::pow(8. / double(c - 3), 4);
     const auto fit =
@@ -657,29 +695,26 @@ int reconstruct_command(const std::vector<std::string>& args) {
   // Distances of the samples to the (sampled) smooth surface, and to a reference surface.
   stages.begin("distances");
   const Distances to_surface = distances_to(points, surface);
+  // success means finite: a surface with a non-finite point is a failure, not a result
+  if (!std::isfinite(to_surface.rms) || !std::isfinite(to_surface.max))
+    throw Input_error("the smooth surface has non-finite points (distances to the samples: rms " +
+                      format_double(to_surface.rms) + ", max " + format_double(to_surface.max) +
+                      "); the input is too degenerate for the chosen --surface");
   report.add("rms_distance", to_surface.rms).add("max_distance", to_surface.max);
   report.add("surface", surface_report);
-  if (!o.reference.empty()) {
-    Mesh reference;
-    if (!CGAL::IO::read_polygon_mesh(o.reference, reference) ||
-        !CGAL::is_triangle_mesh(reference) || reference.number_of_faces() == 0)
-      throw Input_error(o.reference + ": cannot read a triangle mesh");
+  if (reference) {
     report.add("reference", Json_object()
                                 .add("file", o.reference)
                                 .add("surface_to_reference",
-                                     distances_json(distances_to(surface.points(), reference)))
+                                     distances_json(distances_to(surface.points(), *reference)))
                                 .add("reference_to_surface",
-                                     distances_json(distances_to(reference.points(), surface))));
+                                     distances_json(distances_to(reference->points(), surface))));
   }
   stages.end();
   report.add("seconds", stages.seconds()).add("peak_memory_mb", stages.memory());
 
-  if (!o.report.empty()) {
-    std::ofstream out(o.report);
-    out << report.str() << '\n';
-    if (!out)
-      throw Input_error("cannot write " + o.report);
-  }
+  if (!o.report.empty())
+    write_text_file(o.report, report.str() + "\n");
   if (!o.quiet)
     std::cerr << "rms distance of the samples to the surface " << format_double(to_surface.rms)
               << ", max " << format_double(to_surface.max) << "\n";

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <iterator>
 #include <map>
 #include <numeric>
@@ -61,13 +62,15 @@ inline Triangle_list read_triangles(const std::string& path, std::size_t rows) {
     for (int k = 0; k < 3; ++k) {
       const std::string& f = fields[k];
       if (f.find_first_not_of("0123456789") != std::string::npos)
-        throw Input_error(path, at, "'" + f + "' is not a row index (a non-negative integer)");
-      if (f.size() > 18 || std::stoull(f) >= rows)
         throw Input_error(path, at,
-                          "row index " + f + " is out of range: the data has " +
+                          quote_input(f) + " is not a row index (a non-negative integer)");
+      std::uint64_t index = 0;
+      if (rows == 0 || !parse_unsigned(f, rows - 1, index))
+        throw Input_error(path, at,
+                          "row index " + quote_input(f) + " is out of range: the data has " +
                               std::to_string(rows) + " rows (indices 0 to " +
                               std::to_string(rows - 1) + ")");
-      t[k] = std::stoull(f);
+      t[k] = index;
     }
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
       throw Input_error(path, at,

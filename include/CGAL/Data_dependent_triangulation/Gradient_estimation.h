@@ -42,7 +42,10 @@ enum class Gradient_estimation_status {
   degenerate_neighbourhood,
   /// The global linear system could not be factorised (not positive definite numerically); the
   /// gradients are zero.
-  singular_system
+  singular_system,
+  /// The computation produced a number that is not finite (an overflow, or a division by a
+  /// vanishing determinant, e.g. on nearly collinear sites); the gradients are zero.
+  non_finite_result
 };
 
 /// \ingroup PkgDataDependentTriangulationRef
@@ -61,6 +64,9 @@ inline const char* to_string(Gradient_estimation_status status) {
     return "degenerate neighbourhood (e.g. collinear neighbours): a gradient is not determined";
   case Gradient_estimation_status::singular_system:
     return "the linear system for the gradients is singular";
+  case Gradient_estimation_status::non_finite_result:
+    return "the computation produced non-finite numbers (overflow or a vanishing determinant): "
+           "the gradients are zero";
   }
   return "unknown gradient estimation status"; // not reached: every enumerator is handled above
 }

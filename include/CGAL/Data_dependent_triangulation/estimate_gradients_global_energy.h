@@ -122,7 +122,8 @@ in iteration order, a deterministic ordering and factorisation).
 \return `ok`; `too_few_neighbours` when the triangulation's dimension is below 2 (zero gradients
         are written); `singular_system` when the factorisation fails or a pivot is not
         positive (the system is then not numerically positive definite), or a face is
-        degenerate once rounded to double (zero gradients are written).
+        degenerate once rounded to double (zero gradients are written); `non_finite_result`
+        when the solution is not finite (zero gradients are written).
 
 Complexity: O(n) assembly (36 element energies per face), then a sparse Cholesky factorisation
 (about O(n^1.5) for planar meshes).
@@ -190,9 +191,13 @@ estimate_gradients_global_energy(const Triangulation& tr, const ValueMap& values
   }
   Eigen::VectorXd g = solver.solve(rhs);
   g += solver.solve(rhs - system * g); // one step of iterative refinement
-  if (solver.info() != Eigen::Success || !g.allFinite()) {
+  if (solver.info() != Eigen::Success) {
     write_zero();
     return Gradient_estimation_status::singular_system;
+  }
+  if (!g.allFinite()) { // e.g. an overflow in the assembly or the solve
+    write_zero();
+    return Gradient_estimation_status::non_finite_result;
   }
   for (std::size_t i = 0; i < n; ++i)
     internal::put_gradient_2(gradients, data.vertices[i], g(Eigen::Index(2 * i)),

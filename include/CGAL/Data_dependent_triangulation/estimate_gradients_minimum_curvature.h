@@ -54,7 +54,9 @@ order. Computed in double precision.
 
 \return `ok` when converged; `not_converged` when the sweeps are exhausted (the last iterate is
         written); `too_few_neighbours` when the triangulation's dimension is below 2 (zero
-        gradients are written).
+        gradients are written); `non_finite_result` when an iterate is not finite (a vertex's
+        2x2 system is singular in double precision, e.g. all its edges nearly parallel, or the
+        iteration overflows): zero gradients are written.
 
 Complexity: O(n) per sweep; the number of sweeps grows with the mesh size (Gauss-Seidel).
 */
@@ -119,6 +121,12 @@ estimate_gradients_minimum_curvature(const Triangulation& tr, const ValueMap& va
       const double det = q[i][0] * q[i][2] - q[i][1] * q[i][1];
       const double r0 = (q[i][2] * s0 - q[i][1] * s1) / det;
       const double r1 = (-q[i][1] * s0 + q[i][0] * s1) / det;
+      // NaN would pass the convergence test below (std::max ignores it): stop instead
+      if (!std::isfinite(r0) || !std::isfinite(r1)) {
+        std::fill(y.begin(), y.end(), 0.0);
+        write();
+        return Gradient_estimation_status::non_finite_result;
+      }
       const double change = std::max(std::abs(y[2 * i] - r0), std::abs(y[2 * i + 1] - r1)) /
                             std::max(1.0, std::max(std::abs(r0), std::abs(r1)));
       error = std::max(error, change);

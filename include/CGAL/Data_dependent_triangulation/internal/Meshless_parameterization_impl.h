@@ -10,6 +10,7 @@
 #define CGAL_DATA_DEPENDENT_TRIANGULATION_INTERNAL_MESHLESS_PARAMETERIZATION_IMPL_H
 
 #include <CGAL/Advancing_front_surface_reconstruction.h>
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Eigen_diagonalize_traits.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -268,13 +269,56 @@ struct Bounded_perimeter_priority {
   }
 };
 
+/// The binary exponent e of the bounding-box diagonal of `points` (diagonal in [2^e, 2^(e+1))),
+/// or 0 if scaling the points by 2^-e would not be exact (an underflow or overflow) or the
+/// diagonal is not a positive finite number.
+inline int bounding_box_exponent(const std::vector<Meshless_kernel::Point_3>& points) {
+  const CGAL::Bbox_3 box = CGAL::bbox_3(points.begin(), points.end());
+  const double diagonal =
+      std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                CGAL::square(box.zmax() - box.zmin()));
+  if (!(diagonal > 0) || !std::isfinite(diagonal))
+    return 0;
+  const int e = std::ilogb(diagonal);
+  for (const Meshless_kernel::Point_3& p : points)
+    for (int c = 0; c < 3; ++c)
+      if (std::ldexp(std::ldexp(p[c], -e), e) != p[c])
+        return 0;
+  return e;
+}
+
+/// `points` scaled by 2^-e (exact: checked by `bounding_box_exponent()`).
+inline std::vector<Meshless_kernel::Point_3>
+scaled_by_power_of_two(const std::vector<Meshless_kernel::Point_3>& points, int e) {
+  std::vector<Meshless_kernel::Point_3> scaled;
+  scaled.reserve(points.size());
+  for (const Meshless_kernel::Point_3& p : points)
+    scaled.emplace_back(std::ldexp(p.x(), -e), std::ldexp(p.y(), -e), std::ldexp(p.z(), -e));
+  return scaled;
+}
+
 /// The border loops of a surface reconstructed from the points by CGAL's advancing-front method
 /// (`advancing_front_surface_reconstruction()`, with `Bounded_perimeter_priority`), longest first,
 /// each as point indices starting at its smallest index. A closed surface has none; several
 /// components or holes give several. `area` receives the area of the reconstructed surface.
+///
+/// CGAL 5.5's advancing front has absolute tolerances: facets whose vertices give a determinant
+/// below 1e-21 are "collinear" and cells below it "coplanar" (`my_collinear()`, `my_coplanar()`,
+/// of degree 4 and 3 in the coordinates), a dual segment longer than 1e7 is "infinite"
+/// (`inv_eps_2`), and a plane cloud gets an extra point at a distance of about 10. A 20 x 20 grid
+/// of extent 1e-4 has only "collinear" facets and gives no surface at all. So the front runs on
+/// the points scaled by a power of two that brings the bounding-box diagonal into [1, 2): the
+/// scaling is exact (the same points up to their exponent, so every decision is the one of that
+/// unit-size cloud, bit for bit), and a cloud whose diagonal is already in [1, 2) is untouched.
+/// No translation: it would round the coordinates, and the tolerances are on differences.
 inline std::vector<std::vector<std::size_t>>
-advancing_front_border_loops(const std::vector<Meshless_kernel::Point_3>& points, double& area) {
+advancing_front_border_loops(const std::vector<Meshless_kernel::Point_3>& input_points,
+                             double& area) {
   typedef Meshless_kernel::Point_3 Point_3;
+  const int exponent = bounding_box_exponent(input_points);
+  const std::vector<Point_3> scaled =
+      exponent == 0 ? std::vector<Point_3>() : scaled_by_power_of_two(input_points, exponent);
+  const std::vector<Point_3>& points = exponent == 0 ? input_points : scaled;
   const double spacing = CGAL::compute_average_spacing<CGAL::Sequential_tag>(
       points, (std::min)(points.size() - 1, std::size_t(6)));
   std::vector<std::array<std::size_t, 3>> facets;
@@ -282,7 +326,7 @@ advancing_front_border_loops(const std::vector<Meshless_kernel::Point_3>& points
       points.begin(), points.end(), std::back_inserter(facets),
       Bounded_perimeter_priority{meshless_boundary_perimeter_factor * spacing});
   // Orienting the soup may duplicate points at non-manifold vertices: map copies back by value
-  // (the input has no duplicate points).
+  // (the input has no duplicate points, nor has its exact scaling).
   std::vector<Point_3> soup_points = points;
   std::vector<std::vector<std::size_t>> soup;
   for (const auto& f : facets)
@@ -293,10 +337,10 @@ advancing_front_border_loops(const std::vector<Meshless_kernel::Point_3>& points
     index.emplace(points[i], i);
   CGAL::Surface_mesh<Point_3> mesh;
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(soup_points, soup, mesh);
-  area = 0;
+  area = 0; // in the units of the input
   for (const auto& f : facets)
-    area +=
-        std::sqrt(CGAL::to_double(CGAL::squared_area(points[f[0]], points[f[1]], points[f[2]])));
+    area += std::sqrt(CGAL::to_double(
+        CGAL::squared_area(input_points[f[0]], input_points[f[1]], input_points[f[2]])));
   std::vector<std::vector<std::size_t>> loops;
   std::set<typename CGAL::Surface_mesh<Point_3>::Halfedge_index> seen;
   for (auto h : mesh.halfedges()) {
