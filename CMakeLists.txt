@@ -32,7 +32,8 @@ endif()
 # ccache speeds up rebuilds; the sloppiness settings let it cache translation units that use
 # CMake's precompiled headers (otherwise it silently falls back to uncached compiles). BASEDIR and
 # NOHASHDIR make paths relative to the source tree, so that two clones (a work tree and CI's fresh
-# clone) share cache entries; debug information may then name the other clone's paths.
+# clone) share the entries of targets without a precompiled header (a .gch holds absolute paths);
+# debug information may then name the other clone's paths.
 find_program(DDT_CCACHE ccache)
 if(DDT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER

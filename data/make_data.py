@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Generates the bundled data sets of the main job (data/) and the ddt CLI tests (test/data/).
 
-Run once from anywhere: python3 data/make_data.py [--shared /work/shared/data]
+Run once from anywhere: python3 data/make_data.py [--shared DIR]
+(DIR defaults to shared/data beside the repository's folder.)
 The outputs are committed; re-running reproduces them byte for byte.
 
-Sources (see /work/shared/data/README.md):
+Sources (see the README.md of that folder):
   sharma_sha_plate.xyz     Problem 1 of Sharma & Sha (2006): 4 points, triangulation in the header
   sharma_sha_ship.xyz      Problem 2: 9 points of a hard-chine fishing vessel, triangulation strip
   renka_brown_nodes.csv    node sets of ACM TOMS Algorithm 792; set 1 = Franke's 100 nodes
@@ -99,7 +100,8 @@ def quadratic(x, y):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--shared", default="/work/shared/data", help="folder of the sources")
+    default_shared = os.path.join(os.path.dirname(os.path.dirname(HERE)), "shared", "data")
+    parser.add_argument("--shared", default=default_shared, help="folder of the sources")
     args = parser.parse_args()
     os.makedirs(TEST_DATA, exist_ok=True)
 

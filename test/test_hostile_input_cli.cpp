@@ -329,7 +329,7 @@ TEST_F(Hostile_input, messages_about_huge_fields_stay_short) {
   write_text(path("header.csv"), "x,y,f,fx," + junk + "\n0,0,1,0,0\n");
   write_text(path("numbers.csv"), huge + "," + huge + "\n");
   write_text(path("cloud.xyz"), "0 0 0\n" + junk + " 0 0\n");
-  for (const std::string& file : {"field.csv", "header.csv", "numbers.csv"}) {
+  for (const char* file : {"field.csv", "header.csv", "numbers.csv"}) {
     SCOPED_TRACE(file);
     const Ddt_result run = ddt({"fit", "--input", path(file)});
     expect_input_error(run, file);

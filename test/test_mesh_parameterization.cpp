@@ -35,17 +35,8 @@ typedef CGAL::Surface_mesh<Point_3> Mesh;
 typedef Mesh::Vertex_index Vertex;
 typedef Mesh::Property_map<Vertex, Point_2> UV_map;
 
-// The repository's copy when the build defines DDT_TEST_DATA_DIR, else the shared data folder.
-std::string nefertiti_path() {
-#ifdef DDT_TEST_DATA_DIR
-  {
-    const std::string own = std::string(DDT_TEST_DATA_DIR) + "/nefertiti.off";
-    if (std::ifstream(own))
-      return own;
-  }
-#endif
-  return "/work/shared/data/nefertiti.off";
-}
+// The repository's copy (test/data; the build defines DDT_TEST_DATA_DIR).
+std::string nefertiti_path() { return std::string(DDT_TEST_DATA_DIR) + "/nefertiti.off"; }
 
 // n x n grid on [0,1]^2 (x = i/(n-1), y = j/(n-1)) lifted by z = f(x, y), each cell split along the
 // diagonal (i,j)-(i+1,j+1), faces counterclockwise seen from +z. `warp` moves x and y.

@@ -587,14 +587,9 @@ std::vector<SC::Point_3> read_off_vertices(const std::string& file, std::vector<
 
 TEST(Meshless_parameterization, nefertiti_vertices) {
   std::vector<char> mesh_boundary;
-  std::vector<SC::Point_3> p;
-#ifdef DDT_TEST_DATA_DIR
-  p = read_off_vertices(DDT_TEST_DATA_DIR "/nefertiti.off", mesh_boundary);
-#endif
-  if (p.empty())
-    p = read_off_vertices("/work/shared/data/nefertiti.off", mesh_boundary);
-  if (p.empty())
-    GTEST_SKIP() << "nefertiti.off not found";
+  const std::vector<SC::Point_3> p =
+      read_off_vertices(DDT_TEST_DATA_DIR "/nefertiti.off", mesh_boundary);
+  ASSERT_FALSE(p.empty()) << "test/data/nefertiti.off not found";
   ASSERT_EQ(std::count(mesh_boundary.begin(), mesh_boundary.end(), 1), 34);
   for (auto weights :
        {DDT::Meshless_weights::shape_preserving, DDT::Meshless_weights::mean_value}) {

@@ -46,7 +46,19 @@ inline std::string read_file_contents(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw Input_error("cannot open " + path + ": " + std::strerror(errno));
-  std::string contents((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // in one read where the size is known (a regular file), else (a pipe) as a stream
+  std::string contents;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (size > 0 && in) {
+    contents.resize(std::size_t(size));
+    in.read(&contents[0], size);
+    contents.resize(std::size_t(in.gcount()));
+  } else {
+    in.clear();
+    contents.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   if (in.bad())
     throw Input_error(path, 0, "read error");
   return contents;
