@@ -116,7 +116,8 @@ public:
     std::set<std::string> seen;
     for (const std::string& name : columns_) {
       double number;
-      if (parse_double(name, number))
+      // anything number-like (also nan, 1e-400) means the header line is missing
+      if (parse_decimal(name, number) != Number_status::malformed)
         throw Input_error(path, header_line_,
                           "missing header: the first line " + quote_input(line) +
                               " holds numbers; expected column names such as x,y,f");
