@@ -410,6 +410,28 @@ std::size_t default_grid_resolution(std::size_t samples) {
   return std::size_t(std::clamp(std::round(std::sqrt(double(samples))), 9., 257.));
 }
 
+/// Tells the user what the input holds that the pipeline does not use (faces, normals, ...).
+void note_unused_input(const std::string& input, const Point_cloud<Point_3>& cloud) {
+  if (cloud.ignored_faces > 0)
+    std::cerr << "\nnote: " << input << ": " << cloud.ignored_faces
+              << " faces not used (the samples are the vertices)";
+  if (cloud.ignored_normals)
+    std::cerr << "\nnote: " << input << ": normals not used";
+  if (!cloud.ignored.empty())
+    std::cerr << "\nnote: " << input << ": not used: " << join(cloud.ignored, ", ");
+}
+
+/// Refuses a Clough-Tocher surface beyond the output limit before the pipeline runs: a disk
+/// triangulation of n vertices has fewer than 2n triangles, each sampled as K^2.
+void check_clough_tocher_surface_size(const Reconstruct_options& o, std::size_t n) {
+  if (o.surface == Surface_kind::clough_tocher)
+    check_output_size(2 * std::uint64_t(n) * o.surface_samples * o.surface_samples,
+                      "surface triangles (up to)",
+                      "--surface-samples " + std::to_string(o.surface_samples) + " on " +
+                          std::to_string(n) + " samples",
+                      o.allow_large_output);
+}
+
 } // namespace
 
 int reconstruct_command(const std::vector<std::string>& args) {
@@ -427,20 +449,9 @@ int reconstruct_command(const std::vector<std::string>& args) {
   const Point_cloud<Point_3> cloud = read_point_cloud<Point_3>(o.input);
   const std::vector<Point_3>& points = cloud.points;
   const std::size_t n = points.size();
-  if (cloud.ignored_faces > 0 && !o.quiet)
-    std::cerr << "\nnote: " << o.input << ": " << cloud.ignored_faces
-              << " faces not used (the samples are the vertices)";
-  if (cloud.ignored_normals && !o.quiet)
-    std::cerr << "\nnote: " << o.input << ": normals not used";
-  if (!cloud.ignored.empty() && !o.quiet)
-    std::cerr << "\nnote: " << o.input << ": not used: " << join(cloud.ignored, ", ");
-  // a disk triangulation of n vertices has fewer than 2n triangles
-  if (o.surface == Surface_kind::clough_tocher)
-    check_output_size(2 * std::uint64_t(n) * o.surface_samples * o.surface_samples,
-                      "surface triangles (up to)",
-                      "--surface-samples " + std::to_string(o.surface_samples) + " on " +
-                          std::to_string(n) + " samples",
-                      o.allow_large_output);
+  if (!o.quiet)
+    note_unused_input(o.input, cloud);
+  check_clough_tocher_surface_size(o, n);
   // read before the pipeline runs, so that a bad reference fails in seconds, not after minutes
   const std::optional<Mesh> reference =
       o.reference.empty() ? std::nullopt
