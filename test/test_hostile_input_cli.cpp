@@ -444,9 +444,9 @@ TEST_F(Hostile_input, links_and_pipes_are_written_in_place) {
   EXPECT_NE(read_text(path("target.json")).find("\"vertices\": 100"), std::string::npos);
 
   ASSERT_EQ(std::system(("mkfifo '" + path("pipe") + "'").c_str()), 0);
-  const std::string command = "cat '" + path("pipe") + "' > '" + path("from_pipe.json") +
-                              "' & '" + exe_ + "' fit --input '" + data("franke_100.csv") +
-                              "' --report '" + path("pipe") + "'; status=$?; wait; exit $status";
+  const std::string command = "cat '" + path("pipe") + "' > '" + path("from_pipe.json") + "' & '" +
+                              exe_ + "' fit --input '" + data("franke_100.csv") + "' --report '" +
+                              path("pipe") + "'; status=$?; wait; exit $status";
   const int raw = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(raw));
   EXPECT_EQ(WEXITSTATUS(raw), 0);

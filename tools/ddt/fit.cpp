@@ -153,7 +153,8 @@ const char* const input_text =
     "  Without fx,fy(,fz) (x,y,f or x,y,z,f) the gradients must be estimated (--gradients\n"
     "  local, global-energy, global-curvature or tangent-plane). Exact duplicate sites are an\n"
     "  error (never merged).\n"
-    "  Sites whose extent is outside [2^-40, 2^40] are scaled internally by a power of two (exact:\n"
+    "  Sites whose extent is outside [2^-40, 2^40] are scaled internally by a power of two "
+    "(exact:\n"
     "  every decision is the same); all outputs are in input units. Data that cannot be scaled\n"
     "  exactly, an energy above the largest double and non-finite spline values are errors.\n"
     "\n";
@@ -819,7 +820,8 @@ void finish(const Fit_options& o, const Sites& sites, const Fitted& fitted, Timi
 
   if (!o.mesh_out.empty()) {
     check_output_size(std::uint64_t(fitted.triangles.size()) * o.subdivisions * o.subdivisions,
-                      "triangles", "--subdivisions " + std::to_string(o.subdivisions) + " on " +
+                      "triangles",
+                      "--subdivisions " + std::to_string(o.subdivisions) + " on " +
                           std::to_string(fitted.triangles.size()) + " triangles",
                       o.allow_large_output);
     Mesh sampled;
@@ -1074,10 +1076,9 @@ double planar_energy(const Planar_triangulation& tr, const Sites& sites,
 double scalar_mesh_energy(const Mesh& mesh, const Sites& sites,
                           const std::vector<Vector_3>& gradients) {
   return input_energy(
-      sites,
-      DDT::Clough_tocher_interpolant_3<Mesh, Mesh_row_map<double>, Mesh_row_map<Vector_3>>(
-          mesh, Mesh_row_map<double>{&sites.values}, Mesh_row_map<Vector_3>{&gradients})
-          .thin_plate_energy());
+      sites, DDT::Clough_tocher_interpolant_3<Mesh, Mesh_row_map<double>, Mesh_row_map<Vector_3>>(
+                 mesh, Mesh_row_map<double>{&sites.values}, Mesh_row_map<Vector_3>{&gradients})
+                 .thin_plate_energy());
 }
 
 std::vector<std::array<double, 3>> coordinates_of(const std::vector<Point_3>& points) {

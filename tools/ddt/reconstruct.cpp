@@ -310,7 +310,7 @@ public:
   explicit Stages(bool quiet) : quiet_(quiet) {}
   Stages(const Stages&) = delete;
   Stages& operator=(const Stages&) = delete;
-  // A stage left by an exception ends its progress line, so that the error starts a line of its own.
+  // A stage left by an exception ends its progress line: the error then starts a line of its own.
   ~Stages() {
     if (open_ && !quiet_)
       std::cerr << " failed\n";
