@@ -175,7 +175,9 @@ def run_reconstruct(ddt, folder, name, points, extra, reference=None):
         command += ["--reference", reference]
     done = subprocess.run(command, capture_output=True, text=True)
     if done.returncode != 0:
-        return None, done.stderr.strip()
+        # the message names the input file: say where it is inside the scratch folder only, so
+        # that the committed tables hold no path of a particular machine
+        return None, done.stderr.strip().replace(folder + os.sep, "")
     with open(report) as f:
         r = json.load(f)
     nv, faces = read_off_faces(mesh)

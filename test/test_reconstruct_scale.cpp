@@ -109,6 +109,14 @@ Library_run run_library(const std::vector<Point_3>& points) {
   return run;
 }
 
+/// The largest distance between the parameter points of two runs on the same samples.
+double largest_uv_distance(const Library_run& a, const Library_run& b) {
+  double largest = 0;
+  for (std::size_t i = 0; i < a.uv.size(); ++i)
+    largest = (std::max)(largest, std::sqrt(CGAL::squared_distance(a.uv[i], b.uv[i])));
+  return largest;
+}
+
 // The parameter points are pure numbers (the boundary on the unit square, the interior points
 // convex combinations with weights that are ratios of lengths): at every extent they must be
 // those of extent 1. The inputs differ by one rounding of each coordinate (2^-53 relative); the
@@ -130,10 +138,7 @@ void expect_scale_invariant_parameterization(const Shape& shape, double offset) 
     EXPECT_EQ(run.meshless.number_of_flipped_local_triangles, 0u);
     EXPECT_EQ(run.vertices, shape.points.size()); // every sample a vertex
     EXPECT_EQ(run.faces, unit.faces);
-    double largest = 0;
-    for (std::size_t i = 0; i < run.uv.size(); ++i)
-      largest = (std::max)(largest, std::sqrt(CGAL::squared_distance(run.uv[i], unit.uv[i])));
-    EXPECT_LT(largest, 1e-9);
+    EXPECT_LT(largest_uv_distance(run, unit), 1e-9);
   }
 }
 
@@ -159,10 +164,7 @@ TEST(Reconstruct_scale, bump_far_from_the_origin_parameterizes_alike_at_every_ex
     EXPECT_EQ(run.meshless.boundary, unit.meshless.boundary);
     EXPECT_EQ(run.vertices, shape.points.size());
     EXPECT_EQ(run.faces, unit.faces);
-    double largest = 0;
-    for (std::size_t i = 0; i < run.uv.size(); ++i)
-      largest = (std::max)(largest, std::sqrt(CGAL::squared_distance(run.uv[i], unit.uv[i])));
-    EXPECT_LT(largest, 1e-5);
+    EXPECT_LT(largest_uv_distance(run, unit), 1e-5);
   }
 }
 
