@@ -57,6 +57,16 @@ include(CGAL_Eigen3_support)
 if(NOT TARGET CGAL::Eigen3_support)
   message(FATAL_ERROR "Eigen3 >= 3.1 is required but was not found (install libeigen3-dev)")
 endif()
+# oneTBB runs the parallel paths (CGAL's Parallel_tag convention; CGAL_LINKED_WITH_TBB). The
+# library stays usable without it (sequential only); our own programs and tests link it when found.
+find_package(TBB QUIET)
+include(CGAL_TBB_support)
+if(TARGET CGAL::TBB_support)
+  set(DDT_HAVE_TBB ON)
+else()
+  set(DDT_HAVE_TBB OFF)
+  message(STATUS "oneTBB not found (libtbb-dev): parallel code paths are not built")
+endif()
 
 # The header-only package itself.
 add_library(Data_dependent_triangulation INTERFACE)
@@ -70,6 +80,12 @@ target_link_libraries(Data_dependent_triangulation INTERFACE CGAL::CGAL CGAL::Ei
 
 # Warnings for our own targets only; deliberately not part of the exported interface.
 function(ddt_setup_target target)
+  if(DDT_HAVE_TBB)
+    target_link_libraries(${target} PRIVATE CGAL::TBB_support)
+    # CGAL's TBB code includes <boost/bind.hpp>, which otherwise prints a deprecation note in
+    # every translation unit.
+    target_compile_definitions(${target} PRIVATE BOOST_BIND_GLOBAL_PLACEHOLDERS)
+  endif()
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${target} PRIVATE -Wall -Wextra)
     if(DDT_SANITIZE)

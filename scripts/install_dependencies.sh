@@ -8,7 +8,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ccache
   libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev libtbb-dev
   python3-matplotlib python3-scipy python3-numpy
 )
 if [[ "${1:-}" == "--fuzz" ]]; then

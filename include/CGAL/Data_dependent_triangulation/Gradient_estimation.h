@@ -82,7 +82,22 @@ enum class Tangent_plane_fit {
   quadratic
 };
 
+/// \ingroup PkgDataDependentTriangulationRef
+/// How `estimate_gradients_local_fit()` finds each vertex's nearest neighbours. Both give the same
+/// neighbours in the same order, hence bit-identical gradients; they differ in speed only.
+enum class Neighbour_search {
+  /// A kd-tree search per vertex (`CGAL::Orthogonal_k_neighbor_search`): the default, measured
+  /// faster than `delaunay_edges` on 10^5 and 10^6 random points (benchmark/bench_gradients.cpp).
+  kd_tree,
+  /// A search along the triangulation's edges when it is a Delaunay triangulation of its points
+  /// rounded to double (checked exactly, O(n)), with the kd-tree for the vertices whose neighbours
+  /// the edges cannot settle (distances tied within a relative 1e-10 across the cut-off, where
+  /// the fit would read them) and for any other triangulation.
+  delaunay_edges
+};
+
 namespace internal_np {
+struct neighbour_search_t {};
 struct convergence_tolerance_t {};
 struct number_of_rings_t {};
 struct tangent_plane_fit_t {};
@@ -95,6 +110,10 @@ namespace parameters {
 /// gradient component changes by more than this times max(1, |new component|) (default 1e-6, as
 /// SciPy).
 CGAL_DDT_PACKAGE_PARAMETER(convergence_tolerance, double)
+/// \ingroup PkgDataDependentTriangulationRef
+/// Named parameter of `estimate_gradients_local_fit()`: the neighbour search (default
+/// `Neighbour_search::kd_tree`).
+CGAL_DDT_PACKAGE_PARAMETER(neighbour_search, Neighbour_search)
 /// \ingroup PkgDataDependentTriangulationRef
 /// Named parameter of `estimate_gradients_tangent_plane()`: the neighbourhood of a vertex is its
 /// k-ring (default 2).

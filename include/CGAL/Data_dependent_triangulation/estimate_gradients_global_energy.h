@@ -6,9 +6,11 @@
 
 #include <CGAL/Clough_tocher_spline_traits_2.h>
 #include <CGAL/Data_dependent_triangulation/Gradient_estimation.h>
+#include <CGAL/Data_dependent_triangulation/internal/Concurrent_status_reduction.h>
 #include <CGAL/Data_dependent_triangulation/internal/Gradient_estimation_helpers.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/tags.h>
 
 #include <Eigen/Sparse>
 
@@ -47,10 +49,9 @@ clough_tocher_energy_form(const std::array<std::array<double, 2>, 3>& p) {
   const auto energy = traits.compute_thin_plate_energy_object();
   const Point q0(0, 0), q1(p[1][0] - p[0][0], p[1][1] - p[0][1]),
       q2(p[2][0] - p[0][0], p[2][1] - p[0][1]);
-  const double length = std::sqrt(std::max({q1.x() * q1.x() + q1.y() * q1.y(),
-                                            q2.x() * q2.x() + q2.y() * q2.y(),
-                                            (q2.x() - q1.x()) * (q2.x() - q1.x()) +
-                                                (q2.y() - q1.y()) * (q2.y() - q1.y())}));
+  const double length = std::sqrt(
+      std::max({q1.x() * q1.x() + q1.y() * q1.y(), q2.x() * q2.x() + q2.y() * q2.y(),
+                (q2.x() - q1.x()) * (q2.x() - q1.x()) + (q2.y() - q1.y()) * (q2.y() - q1.y())}));
   const double scale = 1.0 / length;
   auto e = [&](const std::array<double, 6>& g) {
     return energy(q0, q1, q2,
@@ -76,13 +77,102 @@ clough_tocher_energy_form(const std::array<std::array<double, 2>, 3>& p) {
 }
 
 /// The gradient of the linear interpolant of the values f at the triangle p.
-inline std::array<double, 2> linear_interpolant_gradient(
-    const std::array<std::array<double, 2>, 3>& p, const std::array<double, 3>& f) {
+inline std::array<double, 2>
+linear_interpolant_gradient(const std::array<std::array<double, 2>, 3>& p,
+                            const std::array<double, 3>& f) {
   const double ux = p[1][0] - p[0][0], uy = p[1][1] - p[0][1];
   const double vx = p[2][0] - p[0][0], vy = p[2][1] - p[0][1];
   const double det = ux * vy - uy * vx;
   const double df1 = f[1] - f[0], df2 = f[2] - f[0];
   return {{(df1 * vy - df2 * uy) / det, (df2 * ux - df1 * vx) / det}};
+}
+
+/// Solves the SPD `system` by `Eigen::SimplicialLDLT` (AMD ordering) and one step of
+/// iterative refinement: `ok`, or `singular_system` when a pivot is not positive.
+inline Gradient_estimation_status solve_directly(const Eigen::SparseMatrix<double>& system,
+                                                 const Eigen::VectorXd& rhs, Eigen::VectorXd& g) {
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+  if (solver.info() != Eigen::Success)
+    return Gradient_estimation_status::singular_system;
+  const Eigen::VectorXd d = solver.vectorD();
+  // Only the sign: the pivots legitimately span many orders of magnitude (a hull sliver of
+  // 1e-17 relative area has gradient energies of 1e17), and LDL^T of an SPD matrix is stable.
+  if (!(d.minCoeff() > 0) || !std::isfinite(d.maxCoeff()))
+    return Gradient_estimation_status::singular_system;
+  g = solver.solve(rhs);
+  g += solver.solve(rhs - system * g); // one step of iterative refinement
+  return solver.info() == Eigen::Success ? Gradient_estimation_status::ok
+                                         : Gradient_estimation_status::singular_system;
+}
+
+/// One finite face's vertex numbers, energy form and linear interpolant's gradient.
+struct Face_energy {
+  std::array<std::size_t, 3> id;
+  Eigen::Matrix<double, 6, 6> form;
+  std::array<double, 2> a;
+};
+
+/// The faces' energies in iteration order (computed in parallel with ConcurrencyTag: the forms
+/// are most of the assembly); empty if a face is degenerate once rounded to double.
+template <class ConcurrencyTag, class Triangulation>
+std::vector<Face_energy> face_energies(const Triangulation& tr,
+                                       const Indexed_vertices<Triangulation>& data) {
+  std::vector<typename Triangulation::Face_handle> handles;
+  handles.reserve(std::size_t(tr.number_of_faces()));
+  for (auto f : tr.finite_face_handles())
+    handles.push_back(f);
+  std::vector<Face_energy> faces(handles.size());
+  const Gradient_estimation_status status = reduce_status_over_blocks<ConcurrencyTag>(
+      faces.size(), 256, [&](std::size_t b, std::size_t e) {
+        for (std::size_t k = b; k < e; ++k) {
+          Face_energy& face = faces[k];
+          std::array<std::array<double, 2>, 3> p;
+          for (int i = 0; i < 3; ++i) {
+            face.id[i] = data.index.at(handles[k]->vertex(i));
+            p[i] = data.points[face.id[i]];
+          }
+          if ((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) -
+                  (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]) ==
+              0.0)
+            return Gradient_estimation_status::singular_system;
+          face.form = clough_tocher_energy_form(p);
+          face.a = linear_interpolant_gradient(
+              p, {{data.values[face.id[0]], data.values[face.id[1]], data.values[face.id[2]]}});
+        }
+        return Gradient_estimation_status::ok;
+      });
+  if (status != Gradient_estimation_status::ok)
+    faces.clear();
+  return faces;
+}
+
+/// sum Q_f, from the faces' forms in face order.
+inline Eigen::SparseMatrix<double> energy_system(const std::vector<Face_energy>& faces,
+                                                 std::size_t n) {
+  typedef Eigen::Triplet<double> Triplet;
+  std::vector<Triplet> triplets;
+  triplets.reserve(36 * faces.size());
+  for (const Face_energy& face : faces)
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c)
+        triplets.emplace_back(Eigen::Index(2 * face.id[r / 2] + r % 2),
+                              Eigen::Index(2 * face.id[c / 2] + c % 2), face.form(r, c));
+  Eigen::SparseMatrix<double> system(Eigen::Index(2 * n), Eigen::Index(2 * n));
+  system.setFromTriplets(triplets.begin(), triplets.end());
+  return system;
+}
+
+/// sum Q_f a_f, summed in face order (the order of the sequential assembly: bit-identical).
+inline Eigen::VectorXd energy_right_hand_side(const std::vector<Face_energy>& faces,
+                                              std::size_t n) {
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(2 * n));
+  for (const Face_energy& face : faces)
+    for (int r = 0; r < 6; ++r) {
+      const Eigen::Index row = Eigen::Index(2 * face.id[r / 2] + r % 2);
+      for (int c = 0; c < 6; ++c)
+        rhs(row) += face.form(r, c) * face.a[c % 2];
+    }
+  return rhs;
 }
 
 } // namespace internal
@@ -101,15 +191,18 @@ definite system (sum Q_f) g = sum Q_f a_f, factorised by `Eigen::SimplicialLDLT`
 direct solver with AMD ordering: no iteration that can stall, unlike matplotlib's PCG at 10^4 to
 10^5 points).
 
-The matrix sum Q_f is positive definite for a triangulation of dimension 2: zero energy with zero values means a
-C1 piecewise-linear, hence linear, function vanishing at three non-collinear points. Hence linear
-data are reproduced exactly (zero energy; tested to round-off). Quadratic data are in general
-*not* reproduced: the minimiser satisfies natural boundary conditions and differs from the
+The matrix sum Q_f is positive definite for a triangulation of dimension 2: zero energy with zero
+values means a C1 piecewise-linear, hence linear, function vanishing at three non-collinear points.
+Hence linear data are reproduced exactly (zero energy; tested to round-off). Quadratic data are in
+general *not* reproduced: the minimiser satisfies natural boundary conditions and differs from the
 quadratic's gradients near the boundary (its energy is lower; tested).
 
 Computed in double precision; deterministic (vertices numbered in iteration order, faces visited
 in iteration order, a deterministic ordering and factorisation).
 
+\tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` (needs oneTBB) or
+        `CGAL::Parallel_if_available_tag`: the faces' energy forms are computed in parallel; the
+        system is assembled and factorised sequentially, so the result is bit-identical
 \tparam Triangulation a `CGAL::Triangulation_2` (points `Point_2`, or `Point_3` with projection
         traits)
 \tparam ValueMap a `ReadablePropertyMap` from `Vertex_handle` to a number type
@@ -128,70 +221,34 @@ in iteration order, a deterministic ordering and factorisation).
 Complexity: O(n) assembly (36 element energies per face), then a sparse Cholesky factorisation
 (about O(n^1.5) for planar meshes).
 */
-template <class Triangulation, class ValueMap, class GradientMap,
-          class NamedParameters = CGAL::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Triangulation, class ValueMap,
+          class GradientMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Gradient_estimation_status
 estimate_gradients_global_energy(const Triangulation& tr, const ValueMap& values,
                                  GradientMap gradients,
                                  const NamedParameters& np = CGAL::parameters::default_values()) {
   CGAL_USE(np);
+  internal::check_concurrency_tag<ConcurrencyTag>();
   const internal::Indexed_vertices<Triangulation> data(tr, values);
   const std::size_t n = data.size();
   auto write_zero = [&]() {
-    for (auto v : data.vertices) internal::put_gradient_2(gradients, v, 0.0, 0.0);
+    for (auto v : data.vertices)
+      internal::put_gradient_2(gradients, v, 0.0, 0.0);
   };
   if (tr.dimension() < 2 || n < 3) {
     write_zero();
     return Gradient_estimation_status::too_few_neighbours;
   }
-
-  typedef Eigen::Triplet<double> Triplet;
-  std::vector<Triplet> triplets;
-  triplets.reserve(36 * std::size_t(tr.number_of_faces()));
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(2 * n));
-  for (auto f : tr.finite_face_handles()) {
-    std::array<std::size_t, 3> id;
-    std::array<std::array<double, 2>, 3> p;
-    for (int i = 0; i < 3; ++i) {
-      id[i] = data.index.at(f->vertex(i));
-      p[i] = data.points[id[i]];
-    }
-    // A face that is degenerate once rounded to double has no element (and no energy form).
-    if ((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]) ==
-        0.0) {
-      write_zero();
-      return Gradient_estimation_status::singular_system;
-    }
-    const Eigen::Matrix<double, 6, 6> form = internal::clough_tocher_energy_form(p);
-    const std::array<double, 2> a = internal::linear_interpolant_gradient(
-        p, {{data.values[id[0]], data.values[id[1]], data.values[id[2]]}});
-    for (int r = 0; r < 6; ++r) {
-      const Eigen::Index row = Eigen::Index(2 * id[r / 2] + r % 2);
-      for (int c = 0; c < 6; ++c) {
-        triplets.emplace_back(row, Eigen::Index(2 * id[c / 2] + c % 2), form(r, c));
-        rhs(row) += form(r, c) * a[c % 2];
-      }
-    }
-  }
-  Eigen::SparseMatrix<double> system(Eigen::Index(2 * n), Eigen::Index(2 * n));
-  system.setFromTriplets(triplets.begin(), triplets.end());
-
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
-  if (solver.info() != Eigen::Success) {
+  const std::vector<internal::Face_energy> faces =
+      internal::face_energies<ConcurrencyTag>(tr, data);
+  if (faces.empty()) { // a face is degenerate once rounded to double: it has no element
     write_zero();
     return Gradient_estimation_status::singular_system;
   }
-  const Eigen::VectorXd d = solver.vectorD();
-  const double dmax = d.maxCoeff();
-  // Only the sign: the pivots legitimately span many orders of magnitude (a hull sliver of
-  // 1e-17 relative area has gradient energies of 1e17), and LDL^T of an SPD matrix is stable.
-  if (!(d.minCoeff() > 0) || !std::isfinite(dmax)) {
-    write_zero();
-    return Gradient_estimation_status::singular_system;
-  }
-  Eigen::VectorXd g = solver.solve(rhs);
-  g += solver.solve(rhs - system * g); // one step of iterative refinement
-  if (solver.info() != Eigen::Success) {
+  const Eigen::SparseMatrix<double> system = internal::energy_system(faces, n);
+  const Eigen::VectorXd rhs = internal::energy_right_hand_side(faces, n);
+  Eigen::VectorXd g;
+  if (internal::solve_directly(system, rhs, g) != Gradient_estimation_status::ok) {
     write_zero();
     return Gradient_estimation_status::singular_system;
   }

@@ -5,9 +5,11 @@
 #define CGAL_DATA_DEPENDENT_TRIANGULATION_ESTIMATE_GRADIENTS_MINIMUM_CURVATURE_H
 
 #include <CGAL/Data_dependent_triangulation/Gradient_estimation.h>
+#include <CGAL/Data_dependent_triangulation/internal/Concurrent_status_reduction.h>
 #include <CGAL/Data_dependent_triangulation/internal/Gradient_estimation_helpers.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/tags.h>
 
 #include <algorithm>
 #include <array>
@@ -17,6 +19,72 @@
 
 namespace CGAL {
 namespace Data_dependent_triangulation {
+namespace internal {
+
+/// A directed edge (i, j) of the network with the terms a sweep needs, computed once: the sweeps
+/// then stream through memory in vertex order instead of circulating in the triangulation.
+struct Curvature_edge {
+  double ex, ey; // p_j - p_i
+  double l3;     // |p_j - p_i|^3
+  double df6;    // 6 (f_j - f_i)
+  std::size_t j;
+};
+
+/// The edges of vertex i are `edges[begin[i] .. begin[i + 1])`, by increasing j.
+struct Curvature_network {
+  std::vector<std::size_t> begin;
+  std::vector<Curvature_edge> edges;
+};
+
+/// The finite neighbours of vertex i, by increasing number.
+template <class Triangulation>
+void sorted_neighbours(const Triangulation& tr, const Indexed_vertices<Triangulation>& data,
+                       std::size_t i, std::vector<std::size_t>& neighbours) {
+  neighbours.clear();
+  auto vc = tr.incident_vertices(data.vertices[i]), done = vc;
+  do {
+    if (!tr.is_infinite(vc))
+      neighbours.push_back(data.index.at(vc));
+  } while (++vc != done);
+  std::sort(neighbours.begin(), neighbours.end());
+}
+
+/// Two passes over the vertices (degrees, then edges), each in parallel with ConcurrencyTag.
+template <class ConcurrencyTag, class Triangulation>
+Curvature_network curvature_network(const Triangulation& tr,
+                                    const Indexed_vertices<Triangulation>& data) {
+  const std::size_t n = data.size();
+  Curvature_network network;
+  network.begin.assign(n + 1, 0);
+  reduce_status_over_blocks<ConcurrencyTag>(n, 1024, [&](std::size_t b, std::size_t e) {
+    std::vector<std::size_t> neighbours;
+    for (std::size_t i = b; i < e; ++i) {
+      sorted_neighbours(tr, data, i, neighbours);
+      network.begin[i + 1] = neighbours.size();
+    }
+    return Gradient_estimation_status::ok;
+  });
+  for (std::size_t i = 0; i < n; ++i)
+    network.begin[i + 1] += network.begin[i];
+  network.edges.resize(network.begin[n]);
+  reduce_status_over_blocks<ConcurrencyTag>(n, 1024, [&](std::size_t b, std::size_t e) {
+    std::vector<std::size_t> neighbours;
+    for (std::size_t i = b; i < e; ++i) {
+      sorted_neighbours(tr, data, i, neighbours);
+      Curvature_edge* edge = network.edges.data() + network.begin[i];
+      for (std::size_t j : neighbours) {
+        const double ex = data.points[j][0] - data.points[i][0];
+        const double ey = data.points[j][1] - data.points[i][1];
+        const double l = std::sqrt(ex * ex + ey * ey), l3 = l * l * l;
+        *edge++ = {ex, ey, l3, 6 * (data.values[j] - data.values[i]), j};
+      }
+    }
+    return Gradient_estimation_status::ok;
+  });
+  return network;
+}
+
+} // namespace internal
 
 /*!
 \ingroup PkgDataDependentTriangulationRef
@@ -37,8 +105,12 @@ to its unique minimiser; every linear function is that minimiser for its own dat
 curvature), so linear data are reproduced exactly (tested).
 
 Deterministic: vertices are swept in iteration order, each vertex's neighbours are summed in that
-order. Computed in double precision.
+order. Computed in double precision. The edge terms are computed once before the sweeps (about
+40 bytes per directed edge), so that a sweep streams through memory.
 
+\tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` (needs oneTBB) or
+        `CGAL::Parallel_if_available_tag`: the setup (edge terms) runs in parallel; the
+        Gauss-Seidel sweeps stay sequential, so the result is bit-identical
 \tparam Triangulation a `CGAL::Triangulation_2` (points `Point_2`, or `Point_3` with projection
         traits)
 \tparam ValueMap a `ReadablePropertyMap` from `Vertex_handle` to a number type
@@ -60,12 +132,12 @@ order. Computed in double precision.
 
 Complexity: O(n) per sweep; the number of sweeps grows with the mesh size (Gauss-Seidel).
 */
-template <class Triangulation, class ValueMap, class GradientMap,
-          class NamedParameters = CGAL::parameters::Default_named_parameters>
-Gradient_estimation_status
-estimate_gradients_minimum_curvature(const Triangulation& tr, const ValueMap& values,
-                                     GradientMap gradients,
-                                     const NamedParameters& np = CGAL::parameters::default_values()) {
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Triangulation, class ValueMap,
+          class GradientMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Gradient_estimation_status estimate_gradients_minimum_curvature(
+    const Triangulation& tr, const ValueMap& values, GradientMap gradients,
+    const NamedParameters& np = CGAL::parameters::default_values()) {
+  internal::check_concurrency_tag<ConcurrencyTag>();
   const std::size_t max_iterations = CGAL::parameters::choose_parameter(
       CGAL::parameters::get_parameter(np, CGAL::internal_np::number_of_iterations),
       std::size_t(400));
@@ -83,40 +155,29 @@ estimate_gradients_minimum_curvature(const Triangulation& tr, const ValueMap& va
     write();
     return Gradient_estimation_status::too_few_neighbours;
   }
-  // Finite neighbours of each vertex, by index.
-  std::vector<std::vector<std::size_t>> neighbours(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    auto vc = tr.incident_vertices(data.vertices[i]), done = vc;
-    do {
-      if (!tr.is_infinite(vc)) neighbours[i].push_back(data.index.at(vc));
-    } while (++vc != done);
-    std::sort(neighbours[i].begin(), neighbours[i].end());
-  }
+  const internal::Curvature_network network = internal::curvature_network<ConcurrencyTag>(tr, data);
+  const std::vector<internal::Curvature_edge>& edges = network.edges;
   // The matrix of each vertex's 2x2 system does not change between sweeps.
   std::vector<std::array<double, 3>> q(n, {{0, 0, 0}});
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j : neighbours[i]) {
-      const double ex = data.points[j][0] - data.points[i][0];
-      const double ey = data.points[j][1] - data.points[i][1];
-      const double l = std::sqrt(ex * ex + ey * ey), l3 = l * l * l;
-      q[i][0] += 4 * ex * ex / l3;
-      q[i][1] += 4 * ex * ey / l3;
-      q[i][2] += 4 * ey * ey / l3;
+    for (std::size_t e = network.begin[i]; e < network.begin[i + 1]; ++e) {
+      const internal::Curvature_edge& edge = edges[e];
+      q[i][0] += 4 * edge.ex * edge.ex / edge.l3;
+      q[i][1] += 4 * edge.ex * edge.ey / edge.l3;
+      q[i][2] += 4 * edge.ey * edge.ey / edge.l3;
     }
   for (std::size_t iteration = 0; iteration < max_iterations; ++iteration) {
     double error = 0;
     for (std::size_t i = 0; i < n; ++i) {
       double s0 = 0, s1 = 0;
-      for (std::size_t j : neighbours[i]) {
-        const double ex = data.points[j][0] - data.points[i][0];
-        const double ey = data.points[j][1] - data.points[i][1];
-        const double l = std::sqrt(ex * ex + ey * ey), l3 = l * l * l;
+      for (std::size_t e = network.begin[i]; e < network.begin[i + 1]; ++e) {
+        const internal::Curvature_edge& edge = edges[e];
+        const std::size_t j = edge.j;
         // d/dg_i of the edge's integral of h''^2 = 0 gives
         // sum 4 e e^T / L^3 g_i = sum (6 (f_j - f_i) - 2 e . g_j) e / L^3.
-        const double t = (6 * (data.values[j] - data.values[i]) -
-                          2 * (ex * y[2 * j] + ey * y[2 * j + 1])) / l3;
-        s0 += t * ex;
-        s1 += t * ey;
+        const double t = (edge.df6 - 2 * (edge.ex * y[2 * j] + edge.ey * y[2 * j + 1])) / edge.l3;
+        s0 += t * edge.ex;
+        s1 += t * edge.ey;
       }
       const double det = q[i][0] * q[i][2] - q[i][1] * q[i][1];
       const double r0 = (q[i][2] * s0 - q[i][1] * s1) / det;

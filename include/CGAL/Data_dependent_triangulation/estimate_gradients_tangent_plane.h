@@ -5,6 +5,7 @@
 #define CGAL_DATA_DEPENDENT_TRIANGULATION_ESTIMATE_GRADIENTS_TANGENT_PLANE_H
 
 #include <CGAL/Data_dependent_triangulation/Gradient_estimation.h>
+#include <CGAL/Data_dependent_triangulation/internal/Concurrent_status_reduction.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
@@ -12,6 +13,7 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
+#include <CGAL/tags.h>
 
 #include <Eigen/Dense>
 
@@ -44,7 +46,8 @@ inline Tangent_fit_result tangent_plane_fit(const std::vector<Eigen::Vector3d>& 
     return result;
   }
   double sum2 = 0;
-  for (const auto& d : offsets) sum2 += d.squaredNorm();
+  for (const auto& d : offsets)
+    sum2 += d.squaredNorm();
   const double av = std::sqrt(sum2 / double(m)), avsq = av * av;
   const bool quadratic = model == Tangent_plane_fit::quadratic && m >= 5;
   if (model == Tangent_plane_fit::quadratic && !quadratic)
@@ -81,10 +84,41 @@ inline Tangent_fit_result tangent_plane_fit(const std::vector<Eigen::Vector3d>& 
     result.status = Gradient_estimation_status::degenerate_neighbourhood;
     return result;
   }
-  if (qr.rank() < columns && quadratic) result.status = Gradient_estimation_status::stabilized;
+  if (qr.rank() < columns && quadratic)
+    result.status = Gradient_estimation_status::stabilized;
   const Eigen::VectorXd x = qr.solve(b);
   result.gradient << x(0) / av, x(1) / av, 0.0;
   return result;
+}
+
+/// The k-ring of v without v, breadth first along `halfedges_around_target`.
+template <class TriangleMesh>
+void k_ring(const TriangleMesh& mesh,
+            typename boost::graph_traits<TriangleMesh>::vertex_descriptor v, std::size_t rings,
+            std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& ring,
+            std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& frontier,
+            std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& next) {
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  std::set<vertex_descriptor> seen; // membership only; the order comes from `ring`
+  seen.insert(v);
+  ring.clear();
+  frontier.assign(1, v);
+  for (std::size_t r = 0; r < rings && !frontier.empty(); ++r) {
+    next.clear();
+    for (vertex_descriptor u : frontier) {
+      if (halfedge(u, mesh) == Graph_traits::null_halfedge())
+        continue;
+      for (auto h : halfedges_around_target(halfedge(u, mesh), mesh)) {
+        const vertex_descriptor s = source(h, mesh);
+        if (seen.insert(s).second) {
+          ring.push_back(s);
+          next.push_back(s);
+        }
+      }
+    }
+    frontier.swap(next);
+  }
 }
 
 } // namespace internal
@@ -112,6 +146,12 @@ The gradient is a t1 + b t2. Neighbours whose offset is zero are skipped. Comput
 deterministic (vertices in `vertices(mesh)` order, each k-ring in breadth-first order along
 `halfedges_around_target`).
 
+\tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` (needs oneTBB:
+        `CGAL_LINKED_WITH_TBB`) or `CGAL::Parallel_if_available_tag`: the vertices' fits run in
+        parallel; the gradients and the status are bit-identical to the sequential run. The
+        mesh, `values`, the point and normal maps are then read concurrently (any map over an
+        unmodified container allows that; an associative map must hold every key);
+        `gradients` is always written sequentially, in `vertices(mesh)` order
 \tparam TriangleMesh a model of `FaceListGraph` (and `HalfedgeGraph`) with triangle faces
 \tparam ValueMap a `ReadablePropertyMap` from vertex descriptors to a number type
 \tparam GradientMap a `WritablePropertyMap` from vertex descriptors to `K::Vector_3`
@@ -132,14 +172,15 @@ deterministic (vertices in `vertices(mesh)` order, each k-ring in breadth-first 
 
 Complexity: O(size of the k-rings) per vertex.
 */
-template <class TriangleMesh, class ValueMap, class GradientMap,
-          class NamedParameters = CGAL::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh, class ValueMap,
+          class GradientMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Gradient_estimation_status
 estimate_gradients_tangent_plane(const TriangleMesh& mesh, const ValueMap& values,
                                  GradientMap gradients,
                                  const NamedParameters& np = CGAL::parameters::default_values()) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
+  internal::check_concurrency_tag<ConcurrencyTag>();
   typedef boost::graph_traits<TriangleMesh> Graph_traits;
   typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
   typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type Vertex_point_map;
@@ -149,17 +190,16 @@ estimate_gradients_tangent_plane(const TriangleMesh& mesh, const ValueMap& value
 
   const Vertex_point_map vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                                 get_const_property_map(vertex_point, mesh));
-  const Geom_traits gt = choose_parameter<Geom_traits>(
-      get_parameter(np, CGAL::internal_np::geom_traits));
-  const std::size_t rings = choose_parameter(
-      get_parameter(np, internal_np::number_of_rings_t()), std::size_t(2));
+  const Geom_traits gt =
+      choose_parameter<Geom_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const std::size_t rings =
+      choose_parameter(get_parameter(np, internal_np::number_of_rings_t()), std::size_t(2));
   const Tangent_plane_fit model = choose_parameter(
       get_parameter(np, internal_np::tangent_plane_fit_t()), Tangent_plane_fit::quadratic);
   const auto normal_parameter = get_parameter(np, CGAL::internal_np::vertex_normal_map);
 
   auto to_eigen = [](const Vector_3& v) {
-    return Eigen::Vector3d(CGAL::to_double(v.x()), CGAL::to_double(v.y()),
-                           CGAL::to_double(v.z()));
+    return Eigen::Vector3d(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
   };
   auto normal_at = [&](vertex_descriptor v) -> Eigen::Vector3d {
     if constexpr (!CGAL::parameters::is_default_parameter<
@@ -172,64 +212,59 @@ estimate_gradients_tangent_plane(const TriangleMesh& mesh, const ValueMap& value
     }
   };
 
-  Gradient_estimation_status status = Gradient_estimation_status::ok;
-  std::vector<vertex_descriptor> ring, frontier, next;
-  std::vector<Eigen::Vector3d> offsets;
-  std::vector<double> differences;
-  for (vertex_descriptor v : vertices(mesh)) {
-    // k-ring, breadth first.
-    std::set<vertex_descriptor> seen; // membership only; the order comes from `ring`
-    seen.insert(v);
-    ring.clear();
-    frontier.assign(1, v);
-    for (std::size_t r = 0; r < rings && !frontier.empty(); ++r) {
-      next.clear();
-      for (vertex_descriptor u : frontier) {
-        if (halfedge(u, mesh) == Graph_traits::null_halfedge()) continue;
-        for (auto h : halfedges_around_target(halfedge(u, mesh), mesh)) {
-          const vertex_descriptor s = source(h, mesh);
-          if (seen.insert(s).second) {
-            ring.push_back(s);
-            next.push_back(s);
-          }
-        }
-      }
-      frontier.swap(next);
-    }
-    if (ring.size() < 2) { // also an isolated vertex, which has no normal
-      put(gradients, v, Vector_3(FT(0), FT(0), FT(0)));
-      status = internal::worse(status, Gradient_estimation_status::too_few_neighbours);
-      continue;
-    }
+  // One vertex's tangential gradient, in double; `gradient` is zero when the status says so.
+  struct Scratch {
+    std::vector<vertex_descriptor> ring, frontier, next;
+    std::vector<Eigen::Vector3d> offsets;
+    std::vector<double> differences;
+  };
+  auto gradient_at = [&](vertex_descriptor v, Scratch& w,
+                         Eigen::Vector3d& gradient) -> Gradient_estimation_status {
+    gradient.setZero();
+    internal::k_ring(mesh, v, rings, w.ring, w.frontier, w.next);
+    if (w.ring.size() < 2) // also an isolated vertex, which has no normal
+      return Gradient_estimation_status::too_few_neighbours;
     const auto& pv = get(vpm, v);
     Eigen::Vector3d n = normal_at(v);
     const double norm = n.norm();
-    if (!(norm > 0) || !std::isfinite(norm)) {
-      put(gradients, v, Vector_3(FT(0), FT(0), FT(0)));
-      status = internal::worse(status, Gradient_estimation_status::too_few_neighbours);
-      continue;
-    }
+    if (!(norm > 0) || !std::isfinite(norm))
+      return Gradient_estimation_status::too_few_neighbours;
     n /= norm;
     // Tangent frame: t1 orthogonal to n, built from the axis least aligned with n.
     int axis = 0;
     for (int i = 1; i < 3; ++i)
-      if (std::abs(n(i)) < std::abs(n(axis))) axis = i;
+      if (std::abs(n(i)) < std::abs(n(axis)))
+        axis = i;
     const Eigen::Vector3d t1 = n.cross(Eigen::Vector3d::Unit(axis)).normalized();
     const Eigen::Vector3d t2 = n.cross(t1);
-    offsets.clear();
-    differences.clear();
+    w.offsets.clear();
+    w.differences.clear();
     const double fv = CGAL::to_double(get(values, v));
-    for (vertex_descriptor q : ring) {
+    for (vertex_descriptor q : w.ring) {
       const Eigen::Vector3d d = to_eigen(get(vpm, q) - pv);
-      if (!(d.squaredNorm() > 0)) continue;
-      offsets.emplace_back(t1.dot(d), t2.dot(d), n.dot(d));
-      differences.push_back(CGAL::to_double(get(values, q)) - fv);
+      if (!(d.squaredNorm() > 0))
+        continue;
+      w.offsets.emplace_back(t1.dot(d), t2.dot(d), n.dot(d));
+      w.differences.push_back(CGAL::to_double(get(values, q)) - fv);
     }
-    const internal::Tangent_fit_result fit = internal::tangent_plane_fit(offsets, differences, model);
-    status = internal::worse(status, fit.status);
-    const Eigen::Vector3d g = fit.gradient(0) * t1 + fit.gradient(1) * t2;
-    put(gradients, v, Vector_3(FT(g(0)), FT(g(1)), FT(g(2))));
-  }
+    const internal::Tangent_fit_result fit =
+        internal::tangent_plane_fit(w.offsets, w.differences, model);
+    gradient = fit.gradient(0) * t1 + fit.gradient(1) * t2;
+    return fit.status;
+  };
+
+  std::vector<vertex_descriptor> all(vertices(mesh).begin(), vertices(mesh).end());
+  std::vector<Eigen::Vector3d> results(all.size());
+  const Gradient_estimation_status status = internal::reduce_status_over_blocks<ConcurrencyTag>(
+      all.size(), 64, [&](std::size_t b, std::size_t e) {
+        Scratch scratch;
+        Gradient_estimation_status worst = Gradient_estimation_status::ok;
+        for (std::size_t i = b; i < e; ++i)
+          worst = internal::worse(worst, gradient_at(all[i], scratch, results[i]));
+        return worst;
+      });
+  for (std::size_t i = 0; i < all.size(); ++i) // sequential: any map can receive them
+    put(gradients, all[i], Vector_3(FT(results[i](0)), FT(results[i](1)), FT(results[i](2))));
   return status;
 }
 

@@ -10,6 +10,7 @@
 
 #include <CGAL/Data_dependent_triangulation/Gradient_estimation.h>
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/assertions.h>
 #include <CGAL/number_utils.h>
 
 #include <Eigen/Dense>
@@ -18,7 +19,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <map>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -31,18 +33,62 @@ std::array<double, 2> planar_coordinates(const Point& p) {
   return {{CGAL::to_double(p.x()), CGAL::to_double(p.y())}};
 }
 
+/// Maps vertex handles to their numbers: open addressing on the handle's address, which is only
+/// hashed, never ordered, so the numbering (and every result) stays the iteration order. A
+/// `std::map` cost a cache miss per tree level, a large part of the estimators' time at 10^6
+/// vertices.
+template <class Handle>
+class Vertex_index_map {
+  std::vector<std::pair<const void*, std::size_t>> slots_;
+  std::size_t mask_ = 0;
+
+  std::size_t slot_of(const void* key) const {
+    const std::uint64_t a = std::uint64_t(reinterpret_cast<std::uintptr_t>(key));
+    return std::size_t((a >> 4) * 0x9E3779B97F4A7C15ull >> 20) & mask_;
+  }
+
+public:
+  explicit Vertex_index_map(std::size_t expected = 0) { reserve(expected); }
+  void reserve(std::size_t expected) {
+    std::size_t capacity = 16;
+    while (capacity < 2 * expected)
+      capacity *= 2;
+    slots_.assign(capacity, {nullptr, 0});
+    mask_ = capacity - 1;
+  }
+  void emplace(Handle h, std::size_t index) {
+    std::size_t s = slot_of(&*h);
+    while (slots_[s].first != nullptr)
+      s = (s + 1) & mask_;
+    slots_[s] = {&*h, index};
+  }
+  /// \pre `h` was emplaced.
+  std::size_t at(Handle h) const {
+    std::size_t s = slot_of(&*h);
+    while (slots_[s].first != &*h) {
+      CGAL_precondition(slots_[s].first != nullptr);
+      s = (s + 1) & mask_;
+    }
+    return slots_[s].second;
+  }
+};
+
 /// The finite vertices of a planar triangulation numbered in iteration order, with their
 /// coordinates and values in double.
 template <class Triangulation>
 struct Indexed_vertices {
   typedef typename Triangulation::Vertex_handle Vertex_handle;
   std::vector<Vertex_handle> vertices;
-  std::map<Vertex_handle, std::size_t> index; // lookup only; the order comes from `vertices`
+  Vertex_index_map<Vertex_handle> index; // lookup only; the order comes from `vertices`
   std::vector<std::array<double, 2>> points;
   std::vector<double> values;
 
   template <class ValueMap>
-  Indexed_vertices(const Triangulation& tr, const ValueMap& value_map) {
+  Indexed_vertices(const Triangulation& tr, const ValueMap& value_map)
+      : index(tr.number_of_vertices()) {
+    vertices.reserve(tr.number_of_vertices());
+    points.reserve(tr.number_of_vertices());
+    values.reserve(tr.number_of_vertices());
     for (Vertex_handle v : tr.finite_vertex_handles()) {
       index.emplace(v, vertices.size());
       vertices.push_back(v);
@@ -69,6 +115,9 @@ struct Fit_neighbour {
 struct Quadratic_fit_result {
   double gx = 0, gy = 0;
   Gradient_estimation_status status = Gradient_estimation_status::ok;
+  /// The last position of `neighbours` the fit read (a squared distance, at least); the fit
+  /// depends on nothing beyond it.
+  std::size_t last_neighbour_read = 0;
 };
 
 /// Renka's nodal quadratic fit of QSHEP2 (TOMS 660): the quadratic
@@ -112,7 +161,8 @@ inline Quadratic_fit_result renka_quadratic_fit(const std::vector<Fit_neighbour>
       break;
     }
   double sum2 = 0;
-  for (std::size_t i = 0; i < neq; ++i) sum2 += neighbours[i].squared_distance;
+  for (std::size_t i = 0; i < neq; ++i)
+    sum2 += neighbours[i].squared_distance;
   const double avsq = sum2 / double(neq), av = std::sqrt(avsq);
 
   typedef Eigen::Matrix<double, Eigen::Dynamic, 5> Matrix;
@@ -129,14 +179,18 @@ inline Quadratic_fit_result renka_quadratic_fit(const std::vector<Fit_neighbour>
       b(Eigen::Index(i)) = w * n.df;
     }
     if (damped)
-      for (int j = 0; j < 3; ++j) a(Eigen::Index(rows) + j, j) = sf;
+      for (int j = 0; j < 3; ++j)
+        a(Eigen::Index(rows) + j, j) = sf;
   };
   auto conditioned = [&](const Eigen::HouseholderQR<Matrix>& qr, double radius) {
-    if (qr.matrixQR().rows() < 5) return false;
+    if (qr.matrixQR().rows() < 5)
+      return false;
     double dmin = std::abs(qr.matrixQR()(0, 0));
-    for (int i = 1; i < 5; ++i) dmin = std::min(dmin, std::abs(qr.matrixQR()(i, i)));
+    for (int i = 1; i < 5; ++i)
+      dmin = std::min(dmin, std::abs(qr.matrixQR()(i, i)));
     return dtol <= dmin * radius;
   };
+  auto note_reads = [&]() { result.last_neighbour_read = std::min(neq, lmax - 1); };
   auto solve = [&](const Eigen::HouseholderQR<Matrix>& qr, const Vector& b) {
     const Eigen::Matrix<double, 5, 1> x = qr.solve(b);
     result.gx = x(3) / av;
@@ -150,12 +204,15 @@ inline Quadratic_fit_result renka_quadratic_fit(const std::vector<Fit_neighbour>
     Eigen::HouseholderQR<Matrix> qr(a);
     if (conditioned(qr, rq)) {
       solve(qr, b); // still a full quadratic fit (exact for quadratics): `ok`
+      note_reads();
       return result;
     }
-    if (neq == lmax) break;
+    if (neq == lmax)
+      break;
     // Add equations until the radius grows (equidistant neighbours enter together).
     std::size_t m = neq + 1;
-    while (m < lmax && !separated(m)) ++m;
+    while (m < lmax && !separated(m))
+      ++m;
     neq = m;
     rq = m < lmax ? std::sqrt(neighbours[m].squared_distance)
                   : std::sqrt(1.1 * neighbours[lmax - 1].squared_distance);
@@ -167,6 +224,7 @@ inline Quadratic_fit_result renka_quadratic_fit(const std::vector<Fit_neighbour>
     result.status = Gradient_estimation_status::stabilized;
     if (conditioned(qr, rq)) {
       solve(qr, b);
+      note_reads();
       return result;
     }
   }
@@ -180,12 +238,15 @@ inline Quadratic_fit_result renka_quadratic_fit(const std::vector<Fit_neighbour>
     lin.row(Eigen::Index(i)) << w * n.dx / av, w * n.dy / av;
     rhs(Eigen::Index(i)) = w * n.df;
   }
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(lin);
-  cod.setThreshold(1e-8);
-  const Eigen::Vector2d x = cod.solve(rhs);
+  // Not Eigen's CompleteOrthogonalDecomposition: on these exactly rank-deficient matrices its
+  // result varied from run to run (different bits for the same input); the SVD is deterministic.
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(lin, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  svd.setThreshold(1e-8);
+  const Eigen::Vector2d x = svd.solve(rhs);
   result.gx = x(0) / av;
   result.gy = x(1) / av;
   result.status = Gradient_estimation_status::degenerate_neighbourhood;
+  note_reads();
   return result;
 }
 
