@@ -1,9 +1,11 @@
 // Google Benchmark: the exact filtered energy-swap predicates against a plain double comparison
 // of the same energies (the unsafe baseline), on random strictly convex quadrilaterals with random
 // data, and on exact ties (quadratic data on dyadic squares), where the exact stage decides.
-// Counters: swaps tested per second and the fraction decided by the interval filter.
+// `filtered<true>` is the current path (double stage with a certified bound, then intervals, then
+// exact), `filtered<false>` the previous interval-first path, both measured in the same run.
+// Counters: swaps tested per second and the fraction decided by each stage.
 //
-// Run: build/benchmark/bench_compare_swap_energy
+// Run: build/benchmark/bench_compare_swap_energy --benchmark_repetitions=5
 
 #include <CGAL/Clough_tocher_spline_traits_2.h>
 #include <CGAL/Data_dependent_triangulation/Compare_swap_energy.h>
@@ -68,9 +70,9 @@ std::vector<Quad> random_quads(bool ties) {
   return quads;
 }
 
-void filtered(benchmark::State& state, bool ties) {
+template <bool WithDoubleStage> void filtered(benchmark::State& state, bool ties) {
   const std::vector<Quad> quads = random_quads(ties);
-  DDT::Compare_swap_energy_2<K> compare;
+  DDT::Compare_swap_energy_2<K, WithDoubleStage> compare;
   std::size_t i = 0;
   for (auto _ : state) {
     const Quad& q = quads[i++ % quads.size()];
@@ -78,8 +80,11 @@ void filtered(benchmark::State& state, bool ties) {
                                      q.g[1], q.g[2], q.g[3]));
   }
   state.SetItemsProcessed(state.iterations());
-  state.counters["filter_fraction"] =
-      1.0 - double(compare.number_of_exact_evaluations()) / double(compare.number_of_calls());
+  const double calls = double(compare.number_of_calls());
+  state.counters["double_fraction"] = double(compare.number_of_double_stage_decisions()) / calls;
+  state.counters["interval_fraction"] =
+      double(compare.number_of_interval_stage_decisions()) / calls;
+  state.counters["exact_fraction"] = double(compare.number_of_exact_evaluations()) / calls;
 }
 
 // The baseline: both energies in double and a plain comparison (not robust: wrong on ties).
@@ -94,20 +99,27 @@ void plain_double(benchmark::State& state, bool ties) {
   std::size_t i = 0;
   for (auto _ : state) {
     const Quad& q = quads[i++ % quads.size()];
-    const double old_energy = energy(q.a, q.b, q.c, q.f[0], q.f[1], q.f[2], q.g[0], q.g[1], q.g[2]) +
-                              energy(q.b, q.a, q.d, q.f[1], q.f[0], q.f[3], q.g[1], q.g[0], q.g[3]);
-    const double new_energy = energy(q.a, q.d, q.c, q.f[0], q.f[3], q.f[2], q.g[0], q.g[3], q.g[2]) +
-                              energy(q.b, q.c, q.d, q.f[1], q.f[2], q.f[3], q.g[1], q.g[2], q.g[3]);
+    const double old_energy =
+        energy(q.a, q.b, q.c, q.f[0], q.f[1], q.f[2], q.g[0], q.g[1], q.g[2]) +
+        energy(q.b, q.a, q.d, q.f[1], q.f[0], q.f[3], q.g[1], q.g[0], q.g[3]);
+    const double new_energy =
+        energy(q.a, q.d, q.c, q.f[0], q.f[3], q.f[2], q.g[0], q.g[3], q.g[2]) +
+        energy(q.b, q.c, q.d, q.f[1], q.f[2], q.f[3], q.g[1], q.g[2], q.g[3]);
     benchmark::DoNotOptimize(new_energy < old_energy);
   }
   state.SetItemsProcessed(state.iterations());
 }
 
+void interval_first(benchmark::State& state, bool ties) { filtered<false>(state, ties); }
+void double_first(benchmark::State& state, bool ties) { filtered<true>(state, ties); }
+
 } // namespace
 
 BENCHMARK_CAPTURE(plain_double, random_quads, false);
-BENCHMARK_CAPTURE(filtered, random_quads, false);
+BENCHMARK_CAPTURE(interval_first, random_quads, false);
+BENCHMARK_CAPTURE(double_first, random_quads, false);
 BENCHMARK_CAPTURE(plain_double, exact_ties, true);
-BENCHMARK_CAPTURE(filtered, exact_ties, true);
+BENCHMARK_CAPTURE(interval_first, exact_ties, true);
+BENCHMARK_CAPTURE(double_first, exact_ties, true);
 
 BENCHMARK_MAIN();

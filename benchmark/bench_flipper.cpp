@@ -10,6 +10,8 @@
 //                        Delaunay stage) compares times measured under the same machine load. The
 //                        share of the optimization spent in evaluate(), and in evaluations that
 //                        reached the exact stage, comes from a timing wrapper of the criterion;
+// - full_ddt_local_fit_interval_first: the same with the previous path of the swap predicate
+//                        (interval stage first, no double stage), in the same run;
 // - swap_into_triangulation: Triangulation_2::swap, the constant-time alternative to the copy;
 // - swap_adaptor_setup:  the flipper's set-up of its vertex ids;
 // - swap_test:           throughput of evaluate() on all valid interior edges of a fixed
@@ -25,7 +27,7 @@
 // Counters ending in _ms are milliseconds per iteration; the benchmark's own time is the sum of
 // the timed stages (manual time: destruction of the triangulations is not counted).
 //
-// Run: build/benchmark/bench_flipper [--benchmark_filter=...]
+// Run: build/benchmark/bench_flipper [--benchmark_filter=...] [--benchmark_repetitions=5]
 
 #include <CGAL/Data_dependent_triangulation/Compare_swap_energy.h>
 #include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_2.h>
@@ -154,6 +156,12 @@ auto writable_gradient_map(std::vector<Vector>& gradients) {
 typedef decltype(value_map(std::declval<const std::vector<double>&>())) Value_map;
 typedef decltype(gradient_map(std::declval<const std::vector<Vector>&>())) Gradient_map;
 typedef DDT::Thin_plate_energy_criterion_2<K, Value_map, Gradient_map> Criterion;
+// The same criterion on the previous path of the swap predicate (interval stage first, no double
+// stage), to measure both in the same run.
+typedef DDT::internal::Thin_plate_energy_criterion_base<
+    DDT::Clough_tocher_spline_traits_2, K, DDT::Compare_swap_energy_2<K, false>,
+    DDT::internal::Planar_point<K>, Value_map, Gradient_map>
+    Interval_first_criterion;
 
 // Forwards to a criterion and accumulates the wall time spent in evaluate(), separately for the
 // evaluations that went to the exact stage (two clock reads per call: the overhead is included).
@@ -224,12 +232,13 @@ enum class Gradients { exact, local_fit };
 // evaluations that reached the exact stage) and the rest (queue, edge look-ups, validity
 // predicates, flips, set-up of the vertex ids); its clock reads cost about 2 x 27 ns per
 // evaluation here, against microseconds per evaluation.
+template <class Criterion = Criterion>
 void full_ddt(benchmark::State& state, Gradients gradients, DDT::Flip_order order) {
   const Data_set& data = franke_data(std::size_t(state.range(0)));
   Stage_times times;
   double optimize_wall = 0, evaluate_wall = 0, exact_wall = 0;
   DDT::Flip_statistics statistics;
-  std::size_t comparisons = 0;
+  std::size_t comparisons = 0, double_decisions = 0;
   std::vector<Vector> estimated(data.sites.size());
   for (auto _ : state) {
     Stage_times t;
@@ -259,6 +268,7 @@ void full_ddt(benchmark::State& state, Gradients gradients, DDT::Flip_order orde
     evaluate_wall += timed.seconds;
     exact_wall += timed.exact_seconds;
     comparisons = criterion.number_of_comparisons();
+    double_decisions = criterion.number_of_double_stage_decisions();
 
     state.SetIterationTime(t.total());
     times.delaunay += t.delaunay;
@@ -268,6 +278,8 @@ void full_ddt(benchmark::State& state, Gradients gradients, DDT::Flip_order orde
   }
   set_stage_counters(state, times);
   set_flip_counters(state, statistics, comparisons, data.sites.size());
+  state.counters["double_stage_fraction"] =
+      comparisons ? double(double_decisions) / double(comparisons) : 0.0;
   state.counters["evaluate_fraction"] = evaluate_wall / optimize_wall;
   state.counters["exact_stage_fraction"] = exact_wall / optimize_wall;
   const double evaluations = double(state.iterations() * statistics.number_of_evaluations);
@@ -508,6 +520,9 @@ void full_ddt_exact(benchmark::State& s) {
 void full_ddt_local_fit(benchmark::State& s) {
   full_ddt(s, Gradients::local_fit, DDT::Flip_order::priority_queue);
 }
+void full_ddt_local_fit_interval_first(benchmark::State& s) {
+  full_ddt<Interval_first_criterion>(s, Gradients::local_fit, DDT::Flip_order::priority_queue);
+}
 void full_ddt_exact_sweep(benchmark::State& s) {
   full_ddt(s, Gradients::exact, DDT::Flip_order::sweep);
 }
@@ -521,6 +536,16 @@ BENCHMARK(full_ddt_exact)
     ->Iterations(1);
 BENCHMARK(full_ddt_local_fit)->Arg(100000)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK(full_ddt_local_fit)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime()
+    ->Iterations(1);
+// The previous predicate path in the same run (double stage off).
+BENCHMARK(full_ddt_local_fit_interval_first)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime();
+BENCHMARK(full_ddt_local_fit_interval_first)
     ->Arg(1000000)
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime()

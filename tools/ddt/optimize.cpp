@@ -150,7 +150,9 @@ public:
       const DDT::Flip_statistics s = pass(budget);
       timings_.optimization += watch.seconds();
       budget -= std::min(budget, s.number_of_swaps);
-      const double after = timed_energy(energy);
+      // No swap: the same triangulation with the same gradients, so the same energy (the sum is
+      // deterministic) without a second pass.
+      const double after = s.number_of_swaps == 0 ? before : timed_energy(energy);
       if (rounds_.empty())
         energy_before_ = before;
       energy_after_ = after;

@@ -48,9 +48,10 @@ This is the generic stage of `Compare_swap_energy_2`; use the latter.
 \tparam K a model of `Kernel` whose `FT` is a field.
 */
 template <class K> struct Compare_swap_energy_2_impl {
-  typedef typename K::FT FT; ///< the number type of the input
-  typedef typename K::Point_2 Point_2; ///< the input point type
-  typedef typename K::Vector_2 Vector_2; ///< the gradient type
+  typedef typename K::FT FT;                              ///< the number type of the input
+  typedef Clough_tocher_spline_traits_2<K> Spline_traits; ///< the element
+  typedef typename K::Point_2 Point_2;                    ///< the input point type
+  typedef typename K::Vector_2 Vector_2;                  ///< the gradient type
   /// `Comparison_result`, an `Uncertain` one on interval kernels
   typedef typename Same_uncertainty_nt<Comparison_result, FT>::type result_type;
 
@@ -66,6 +67,14 @@ template <class K> struct Compare_swap_energy_2_impl {
     std::array<FT, 4> eta, squared_area;
     internal::swap_energy_terms<Clough_tocher_spline_traits_2<K>>(a, b, c, d, fa, fb, fc, fd, ga,
                                                                   gb, gc, gd, eta, squared_area);
+    return compare_terms(a, b, c, d, eta, squared_area);
+  }
+
+  /// The final comparison, from the terms of `internal::swap_energy_terms` (the areas are taken
+  /// from the points: rational).
+  static result_type compare_terms(const Point_2& a, const Point_2& b, const Point_2& c,
+                                   const Point_2& d, const std::array<FT, 4>& eta,
+                                   const std::array<FT, 4>&) {
     const typename K::Compute_area_2 signed_area;
     const std::array<FT, 4> A = {{CGAL::abs(signed_area(a, b, c)), CGAL::abs(signed_area(b, a, d)),
                                   CGAL::abs(signed_area(a, d, c)),
@@ -92,9 +101,10 @@ without square roots or divisions by three squarings with sign bookkeeping (deri
 \tparam K a model of `Kernel` whose `FT` is a field.
 */
 template <class K> struct Compare_swap_energy_3_impl {
-  typedef typename K::FT FT; ///< the number type of the input
-  typedef typename K::Point_3 Point_3; ///< the input point type
-  typedef typename K::Vector_3 Vector_3; ///< the gradient type
+  typedef typename K::FT FT;                              ///< the number type of the input
+  typedef Clough_tocher_spline_traits_3<K> Spline_traits; ///< the element
+  typedef typename K::Point_3 Point_3;                    ///< the input point type
+  typedef typename K::Vector_3 Vector_3;                  ///< the gradient type
   /// `Comparison_result`, an `Uncertain` one on interval kernels
   typedef typename Same_uncertainty_nt<Comparison_result, FT>::type result_type;
 
@@ -110,6 +120,13 @@ template <class K> struct Compare_swap_energy_3_impl {
     std::array<FT, 4> eta, squared_area;
     internal::swap_energy_terms<Clough_tocher_spline_traits_3<K>>(a, b, c, d, fa, fb, fc, fd, ga,
                                                                   gb, gc, gd, eta, squared_area);
+    return compare_terms(a, b, c, d, eta, squared_area);
+  }
+
+  /// The final comparison, from the terms of `internal::swap_energy_terms`.
+  static result_type compare_terms(const Point_3&, const Point_3&, const Point_3&, const Point_3&,
+                                   const std::array<FT, 4>& eta,
+                                   const std::array<FT, 4>& squared_area) {
     return internal::compare_energy_sums(eta, squared_area);
   }
 };
@@ -127,7 +144,13 @@ returns `compare(E(new pair), E(old pair))` for the Clough-Tocher thin-plate ene
 - `EQUAL`: exact tie (never swap);
 - `LARGER`: the swap raises it.
 
-The answer is exact for every input: a filtered predicate in CGAL's manner. The energies are first
+The answer is exact for every input: a filtered predicate in CGAL's manner, with three stages.
+For kernels whose `FT` is `double` (Epick, `Simple_cartesian<double>`) a double stage comes first:
+the four energies evaluated once in plain double with a proven error bound (a semi-static filter:
+value, magnitude and a relative bound fixed by the shape of the computation, underflow, overflow
+and invalid operations detected by the IEEE flags and sent to the next stage; see
+`internal/Swap_energy_double_stage.h`). `WithDoubleStage = false` skips it (the previous path, for
+benchmarks). Then the energies are
 compared with `Interval_nt_advanced` under `Protect_FPU_rounding`; when that cannot certify the
 sign (near-ties, exact ties, near-degenerate triangles), the comparison is evaluated again with
 exact rationals (`Exact_rational`), where the 2D energies are rational. For a lazy kernel (Epeck)
@@ -143,33 +166,38 @@ caller (the flipper) must first decide whether the swap is valid, i.e. whether t
 Epeck); a strictly convex quadrilateral has no degenerate triangle in either pair. The energy
 comparison itself is defined (and exact) for any four non-degenerate triangles.
 
-Statistics: the object counts its calls and the calls decided by the exact stage
-(`number_of_calls()`, `number_of_exact_evaluations()`); copies count separately unless they were
+Statistics: the object counts its calls and the calls decided by each stage
+(`number_of_calls()`, `number_of_double_stage_decisions()`,
+`number_of_interval_stage_decisions()`, `number_of_exact_evaluations()`); copies count separately
+unless they were
 constructed with a shared `Compare_swap_energy_statistics`. Counting is deterministic and costs
 at most two increments per call. The object is not thread-safe (the counters are not atomic).
 
 Complexity: constant. `benchmark/bench_compare_swap_energy` measures it against a plain double
-comparison of the same energies: on random quadrilaterals the filter decides every call, at about
-1.1 times the cost of the plain comparison (its interval stage works on the data minus the
-linear Taylor polynomial at `a`); an exact tie costs about 140 plain comparisons.
+comparison of the same energies through the generic element, and against the previous
+interval-first path (`WithDoubleStage = false`), in the same run: on random quadrilaterals the
+double stage decides every call, at about half the cost of the interval stage (both work on the
+data minus the linear Taylor polynomial at `a`); an exact tie costs about 140 plain comparisons.
 
 \tparam K a model of `Kernel` (e.g. `Simple_cartesian<double>`, Epick, Epeck) whose number type
 converts to `Interval_nt` and to `Exact_rational`.
 
 \sa `Compare_swap_energy_3<K>`, the same decision on triangle meshes in R^3.
 */
-template <class K>
+template <class K, bool WithDoubleStage = true>
 class Compare_swap_energy_2
 #ifndef DOXYGEN_RUNNING
-    : public internal::Filtered_swap_energy_predicate<K, Compare_swap_energy_2_impl>
+    : public internal::Filtered_swap_energy_predicate<K, Compare_swap_energy_2_impl,
+                                                      WithDoubleStage>
 #endif
 {
-  typedef internal::Filtered_swap_energy_predicate<K, Compare_swap_energy_2_impl> Base;
+  typedef internal::Filtered_swap_energy_predicate<K, Compare_swap_energy_2_impl, WithDoubleStage>
+      Base;
 
 public:
-  typedef K Kernel; ///< the kernel of the input
-  typedef typename K::FT FT; ///< the number type of the input
-  typedef typename K::Point_2 Point_2; ///< the input point type
+  typedef K Kernel;                      ///< the kernel of the input
+  typedef typename K::FT FT;             ///< the number type of the input
+  typedef typename K::Point_2 Point_2;   ///< the input point type
   typedef typename K::Vector_2 Vector_2; ///< the gradient type
   typedef Comparison_result result_type; ///< always certain: the exact stage decides ties
   /// Kernel of the interval stage (`Simple_cartesian<Interval_nt_advanced>`).
@@ -190,6 +218,27 @@ public:
     return this->evaluate(a, b, c, d, fa, fb, fc, fd, ga, gb, gc, gd);
   }
 
+  /// As `operator()`, and sets `decrease` to a certified enclosure of `E(old pair) - E(new pair)`
+  /// computed by the stage that decided (relative width about 1e-12 from the double stage on
+  /// well-shaped triangles; exact to the last bit from the exact stage).
+  result_type compare_with_decrease(const Point_2& a, const Point_2& b, const Point_2& c,
+                                    const Point_2& d, const FT& fa, const FT& fb, const FT& fc,
+                                    const FT& fd, const Vector_2& ga, const Vector_2& gb,
+                                    const Vector_2& gc, const Vector_2& gd,
+                                    Certified_swap_decrease& decrease) const {
+    return this->evaluate(a, b, c, d, fa, fb, fc, fd, ga, gb, gc, gd, &decrease);
+  }
+
+  /// Vector-valued data, with the decrease of the summed energies.
+  template <class Value, class Gradient>
+  result_type compare_with_decrease(const Point_2& a, const Point_2& b, const Point_2& c,
+                                    const Point_2& d, const Value& fa, const Value& fb,
+                                    const Value& fc, const Value& fd, const Gradient& ga,
+                                    const Gradient& gb, const Gradient& gc, const Gradient& gd,
+                                    Certified_swap_decrease& decrease) const {
+    return this->evaluate(a, b, c, d, fa, fb, fc, fd, ga, gb, gc, gd, &decrease);
+  }
+
   /// Vector-valued data: compares the sums of the components' energies.
   template <std::size_t M>
   result_type operator()(const Point_2& a, const Point_2& b, const Point_2& c, const Point_2& d,
@@ -204,7 +253,11 @@ public:
 #ifdef DOXYGEN_RUNNING
   /// Number of calls since construction or the last `reset_statistics()`.
   std::size_t number_of_calls() const;
-  /// Number of those calls that the interval stage could not decide.
+  /// Number of those calls decided by the double stage.
+  std::size_t number_of_double_stage_decisions() const;
+  /// Number of those calls decided by the interval stage.
+  std::size_t number_of_interval_stage_decisions() const;
+  /// Number of those calls that neither the double nor the interval stage could decide.
   std::size_t number_of_exact_evaluations() const;
   /// Both counters.
   const Compare_swap_energy_statistics& statistics() const;
@@ -241,18 +294,20 @@ when the motion is rational and the input kernel exact).
 \tparam K a model of `Kernel` (e.g. `Simple_cartesian<double>`, Epick, Epeck) whose number type
 converts to `Interval_nt` and to `Exact_rational`.
 */
-template <class K>
+template <class K, bool WithDoubleStage = true>
 class Compare_swap_energy_3
 #ifndef DOXYGEN_RUNNING
-    : public internal::Filtered_swap_energy_predicate<K, Compare_swap_energy_3_impl>
+    : public internal::Filtered_swap_energy_predicate<K, Compare_swap_energy_3_impl,
+                                                      WithDoubleStage>
 #endif
 {
-  typedef internal::Filtered_swap_energy_predicate<K, Compare_swap_energy_3_impl> Base;
+  typedef internal::Filtered_swap_energy_predicate<K, Compare_swap_energy_3_impl, WithDoubleStage>
+      Base;
 
 public:
-  typedef K Kernel; ///< the kernel of the input
-  typedef typename K::FT FT; ///< the number type of the input
-  typedef typename K::Point_3 Point_3; ///< the input point type
+  typedef K Kernel;                      ///< the kernel of the input
+  typedef typename K::FT FT;             ///< the number type of the input
+  typedef typename K::Point_3 Point_3;   ///< the input point type
   typedef typename K::Vector_3 Vector_3; ///< the gradient type
   typedef Comparison_result result_type; ///< always certain: the exact stage decides ties
   /// Kernel of the interval stage (`Simple_cartesian<Interval_nt_advanced>`).
@@ -271,6 +326,27 @@ public:
                          const FT& fa, const FT& fb, const FT& fc, const FT& fd, const Vector_3& ga,
                          const Vector_3& gb, const Vector_3& gc, const Vector_3& gd) const {
     return this->evaluate(a, b, c, d, fa, fb, fc, fd, ga, gb, gc, gd);
+  }
+
+  /// As `operator()`, and sets `decrease` to a certified enclosure of `E(old pair) - E(new pair)`
+  /// computed by the stage that decided (relative width about 1e-12 from the double stage on
+  /// well-shaped triangles; exact to the last bit from the exact stage).
+  result_type compare_with_decrease(const Point_3& a, const Point_3& b, const Point_3& c,
+                                    const Point_3& d, const FT& fa, const FT& fb, const FT& fc,
+                                    const FT& fd, const Vector_3& ga, const Vector_3& gb,
+                                    const Vector_3& gc, const Vector_3& gd,
+                                    Certified_swap_decrease& decrease) const {
+    return this->evaluate(a, b, c, d, fa, fb, fc, fd, ga, gb, gc, gd, &decrease);
+  }
+
+  /// Vector-valued data, with the decrease of the summed energies.
+  template <class Value, class Gradient>
+  result_type compare_with_decrease(const Point_3& a, const Point_3& b, const Point_3& c,
+                                    const Point_3& d, const Value& fa, const Value& fb,
+                                    const Value& fc, const Value& fd, const Gradient& ga,
+                                    const Gradient& gb, const Gradient& gc, const Gradient& gd,
+                                    Certified_swap_decrease& decrease) const {
+    return this->evaluate(a, b, c, d, fa, fb, fc, fd, ga, gb, gc, gd, &decrease);
   }
 
   /// Vector-valued data (e.g. the three coordinate functions of a parametric surface): compares

@@ -4,6 +4,9 @@
 #ifndef CGAL_DATA_DEPENDENT_TRIANGULATION_FLIP_STATISTICS_H
 #define CGAL_DATA_DEPENDENT_TRIANGULATION_FLIP_STATISTICS_H
 
+#include <CGAL/Interval_nt.h>
+
+#include <cmath>
 #include <cstddef>
 
 namespace CGAL {
@@ -33,12 +36,42 @@ struct Flip_statistics {
   /// Sum of the criterion's approximate decreases over the swaps made (an estimate of how much the
   /// cost dropped; not used for any decision).
   double approximate_decrease = 0;
+  /// A certified enclosure `[certified_decrease_lower, certified_decrease_upper]` of the exact
+  /// total decrease of the cost over the swaps made (cost before - cost after): the sum, in
+  /// interval arithmetic, of the per-swap enclosures given by the criterion
+  /// (`Swap_evaluation::certified_decrease_lower`, `_upper`; the thin-plate energy criteria take
+  /// them from the filter stage that decided each swap). Infinite bounds mean that some swap had
+  /// no certified decrease (another criterion, or a repair of a flat triangle): then the cost after
+  /// must be recomputed. Otherwise `cost_after` lies in
+  /// `[cost_before - certified_decrease_upper, cost_before - certified_decrease_lower]`, which
+  /// certifies it without a full pass whenever this interval is narrow enough for the caller (see
+  /// `certified_cost_after()`).
+  double certified_decrease_lower = 0;
+  /// See `certified_decrease_lower`.
+  double certified_decrease_upper = 0;
   /// Points that were not inserted because a vertex with the same point already existed
   /// (incremental construction only).
   std::size_t number_of_duplicate_points = 0;
   /// Whether the callback stopped the optimization, or a swap that lowers the cost was left
   /// because the swap limit (`number_of_iterations`, which may be 0) was reached.
   bool stopped_early = false;
+
+  /// Given a certified enclosure `[before_lower, before_upper]` of the cost before the
+  /// optimization, returns in `[after_lower, after_upper]` a certified enclosure of the cost after
+  /// it (interval arithmetic with directed rounding), and whether it is finite, so that the caller
+  /// can decide whether it is tight enough or a full evaluation is needed.
+  bool certified_cost_after(double before_lower, double before_upper, double& after_lower,
+                            double& after_upper) const {
+    typedef Interval_nt<true> I; // protects its own rounding mode
+    if (!(std::isfinite(certified_decrease_lower) && std::isfinite(certified_decrease_upper) &&
+          std::isfinite(before_lower) && std::isfinite(before_upper)))
+      return false;
+    const I after =
+        I(before_lower, before_upper) - I(certified_decrease_lower, certified_decrease_upper);
+    after_lower = after.inf();
+    after_upper = after.sup();
+    return std::isfinite(after_lower) && std::isfinite(after_upper);
+  }
 };
 
 } // namespace Data_dependent_triangulation

@@ -7,6 +7,7 @@
 #include <CGAL/enum.h>
 
 #include <array>
+#include <limits>
 
 namespace CGAL {
 namespace Data_dependent_triangulation {
@@ -69,6 +70,12 @@ struct Swap_evaluation {
   /// queue (largest first); not used for any decision. It may be `+infinity` (e.g. the old pair
   /// contains a flat triangle).
   double approximate_decrease = 0;
+  /// A certified enclosure `[certified_decrease_lower, certified_decrease_upper]` of the exact
+  /// `cost before - cost after`, for criteria that certify it (the thin-plate energy criteria fill
+  /// it when they answer `SMALLER`); `[-infinity, +infinity]` (unknown) otherwise.
+  double certified_decrease_lower = -std::numeric_limits<double>::infinity();
+  /// See `certified_decrease_lower`.
+  double certified_decrease_upper = std::numeric_limits<double>::infinity();
 };
 
 } // namespace Data_dependent_triangulation

@@ -50,7 +50,9 @@ public:
   Thin_plate_energy_criterion_3(ValueMap values, GradientMap gradients) : Base(values, gradients) {}
 
 #ifdef DOXYGEN_RUNNING
-  /// See `SwapCriterion`.
+  /// See `SwapCriterion`. On `SMALLER` the evaluation also carries a certified enclosure of the
+  /// energy decrease (`Swap_evaluation::certified_decrease_lower`, `_upper`) from the filter stage
+  /// that decided.
   template <class VertexHandle, class Point>
   Swap_evaluation evaluate(const Swap_configuration<VertexHandle, Point>& q) const;
   /// The energy of the old pair minus that of the new pair, in double (for look-ahead and
@@ -59,6 +61,10 @@ public:
   double approximate_decrease(const Swap_configuration<VertexHandle, Point>& q) const;
   /// Comparisons decided by the exact stage of `Compare_swap_energy_3` so far.
   std::size_t number_of_exact_evaluations() const;
+  /// Comparisons decided by the double stage of `Compare_swap_energy_3` so far.
+  std::size_t number_of_double_stage_decisions() const;
+  /// Comparisons decided by its interval stage so far.
+  std::size_t number_of_interval_stage_decisions() const;
   /// Comparisons made so far.
   std::size_t number_of_comparisons() const;
 #endif

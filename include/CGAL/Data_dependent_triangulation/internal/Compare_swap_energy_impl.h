@@ -11,6 +11,7 @@
 
 #include <CGAL/Algebraic_structure_traits.h>
 #include <CGAL/Cartesian_converter.h>
+#include <CGAL/Data_dependent_triangulation/internal/Swap_energy_double_stage.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
@@ -21,6 +22,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <type_traits>
 
 namespace CGAL {
@@ -34,9 +36,22 @@ namespace Data_dependent_triangulation {
 struct Compare_swap_energy_statistics {
   /// Number of comparisons asked for.
   std::size_t number_of_calls = 0;
-  /// Number of comparisons that the interval stage could not certify and that were therefore
-  /// evaluated again with exact rationals.
+  /// Number of comparisons decided by the double stage (plain double with a certified error
+  /// bound; input kernels whose `FT` is `double` only).
+  std::size_t number_of_double_stage_decisions = 0;
+  /// Number of comparisons decided by the interval stage.
+  std::size_t number_of_interval_stage_decisions = 0;
+  /// Number of comparisons that neither the double nor the interval stage could certify and that
+  /// were therefore evaluated again with exact rationals.
   std::size_t number_of_exact_evaluations = 0;
+};
+
+/// \ingroup PkgDataDependentTriangulationRef
+/// A certified enclosure `[lower, upper]` of `E(old pair) - E(new pair)`, from the stage that
+/// decided the comparison (`Compare_swap_energy_2::compare_with_decrease`).
+struct Certified_swap_decrease {
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
 };
 
 namespace internal {
@@ -229,11 +244,67 @@ void remove_linear_part(const Point& a, const Point& p, const std::array<FT, M>&
 }
 
 // -------------------------------------------------------------------------------------------------
-// Two-stage evaluation as in CGAL::Filtered_predicate, plus the counters: the interval stage under
-// Protect_FPU_rounding, on the data localized as above; if its result is uncertain, or an
-// uncertain comparison or sign threw (including an interval division by an interval containing
-// zero), the exact stage, on the data as given.
-template <class K, template <class> class Impl> class Filtered_swap_energy_predicate {
+// The double stage applies to input kernels whose FT is double (Epick, Simple_cartesian<double>):
+// their coordinates are the exact input of the stage.
+template <class K> constexpr bool has_double_stage = std::is_same<typename K::FT, double>::value;
+
+template <class Point> constexpr int point_dimension() { return Point::Ambient_dimension::value; }
+
+template <int D, class Point> std::array<double, D> double_coordinates(const Point& p) {
+  std::array<double, D> r;
+  for (int k = 0; k < D; ++k)
+    r[k] = p.cartesian(k);
+  return r;
+}
+
+template <int D, std::size_t M, class Point, class Value, class Gradient>
+void fill_double_input(Double_swap_input<D, M>& in, int i, const Point& p, const Value& f,
+                       const Gradient& g) {
+  in.p[i] = double_coordinates<D>(p);
+  if constexpr (std::is_same<Value, double>::value) {
+    in.f[i][0] = f;
+    in.g[i][0] = double_coordinates<D>(g);
+  } else {
+    for (std::size_t c = 0; c < M; ++c) {
+      in.f[i][c] = f[c];
+      in.g[i][c] = double_coordinates<D>(g[c]);
+    }
+  }
+}
+
+template <class Value> struct Number_of_components : std::integral_constant<std::size_t, 1> {};
+template <class T, std::size_t M>
+struct Number_of_components<std::array<T, M>> : std::integral_constant<std::size_t, M> {};
+
+// Enclosure of E(old) - E(new) from the terms eta_i, S_i of any stage (E_i = eta_i / sqrt(S_i)),
+// in interval arithmetic; call under Protect_FPU_rounding.
+template <class FT>
+Certified_swap_decrease decrease_enclosure(const std::array<FT, 4>& eta,
+                                           const std::array<FT, 4>& squared_area) {
+  typedef Interval_nt_advanced I;
+  I e[4];
+  for (int i = 0; i < 4; ++i) {
+    const I s(CGAL::to_interval(squared_area[i]));
+    e[i] = s.inf() > 0 ? I(CGAL::to_interval(eta[i])) / CGAL::sqrt(s) : I::largest();
+  }
+  const I d = (e[0] + e[1]) - (e[2] + e[3]);
+  Certified_swap_decrease r;
+  r.lower = d.inf();
+  r.upper = d.sup();
+  return r;
+}
+
+// -------------------------------------------------------------------------------------------------
+// Three-stage evaluation as in CGAL::Filtered_predicate, plus the counters:
+// 1. for kernels with FT = double and `WithDoubleStage`, the double stage
+//    (Swap_energy_double_stage.h: plain double with a certified error bound);
+// 2. the interval stage under Protect_FPU_rounding, on the data localized as above; if its result
+//    is uncertain, or an uncertain comparison or sign threw (including an interval division by an
+//    interval containing zero),
+// 3. the exact stage, on the data as given.
+// `WithDoubleStage = false` keeps the previous interval-first path (benchmarks compare both).
+template <class K, template <class> class Impl, bool WithDoubleStage = true>
+class Filtered_swap_energy_predicate {
 public:
   typedef Swap_energy_stages<K> Stages;
   typedef typename Stages::Approximate_kernel Approximate_kernel;
@@ -241,6 +312,7 @@ public:
   typedef Impl<Approximate_kernel> Approximate_predicate;
   typedef Impl<Exact_kernel> Exact_predicate;
   typedef Comparison_result result_type;
+  static constexpr bool with_double_stage = WithDoubleStage && has_double_stage<K>;
 
   Filtered_swap_energy_predicate() = default;
   explicit Filtered_swap_energy_predicate(Compare_swap_energy_statistics& shared)
@@ -250,50 +322,120 @@ public:
   std::size_t number_of_exact_evaluations() const {
     return statistics().number_of_exact_evaluations;
   }
+  std::size_t number_of_double_stage_decisions() const {
+    return statistics().number_of_double_stage_decisions;
+  }
+  std::size_t number_of_interval_stage_decisions() const {
+    return statistics().number_of_interval_stage_decisions;
+  }
   const Compare_swap_energy_statistics& statistics() const { return shared_ ? *shared_ : own_; }
   void reset_statistics() const { counters() = Compare_swap_energy_statistics(); }
 
 protected:
+  // The comparison; if `decrease` is not null, also a certified enclosure of E(old) - E(new)
+  // from the stage that decided.
   template <class Point, class Value, class Gradient>
   result_type evaluate(const Point& a, const Point& b, const Point& c, const Point& d,
                        const Value& fa, const Value& fb, const Value& fc, const Value& fd,
                        const Gradient& ga, const Gradient& gb, const Gradient& gc,
-                       const Gradient& gd) const {
+                       const Gradient& gd, Certified_swap_decrease* decrease = nullptr) const {
     Compare_swap_energy_statistics& stats = counters();
     ++stats.number_of_calls;
+    if constexpr (with_double_stage) {
+      constexpr int D = point_dimension<Point>();
+      constexpr std::size_t M = Number_of_components<Value>::value;
+      Double_swap_input<D, M> in;
+      fill_double_input(in, 0, a, fa, ga);
+      fill_double_input(in, 1, b, fb, gb);
+      fill_double_input(in, 2, c, fc, gc);
+      fill_double_input(in, 3, d, fd, gd);
+      const Double_stage_result r = Swap_energy_double_stage<D>::evaluate(in);
+      if (r.decided) {
+        ++stats.number_of_double_stage_decisions;
+        if (decrease) {
+          decrease->lower = r.decrease_lower;
+          decrease->upper = r.decrease_upper;
+        }
+        return r.comparison;
+      }
+    }
     {
       Protect_FPU_rounding<true> protection;
       try {
-        const typename Stages::To_approximate to_approximate;
-        const auto ia = to_approximate(a), ib = to_approximate(b), ic = to_approximate(c),
-                   id = to_approximate(d);
-        const auto ifa = to_approximate(fa);
-        const auto iga = to_approximate(ga);
-        auto ifb = to_approximate(fb), ifc = to_approximate(fc), ifd = to_approximate(fd);
-        auto igb = to_approximate(gb), igc = to_approximate(gc), igd = to_approximate(gd);
-        remove_linear_part(ia, ib, ifa, iga, ifb, igb);
-        remove_linear_part(ia, ic, ifa, iga, ifc, igc);
-        remove_linear_part(ia, id, ifa, iga, ifd, igd);
-        auto ifa0 = ifa;
-        auto iga0 = iga;
-        remove_linear_part(ia, ia, ifa, iga, ifa0, iga0);
+        const Localized_approximation<Point, Value, Gradient> x(a, b, c, d, fa, fb, fc, fd, ga, gb,
+                                                                gc, gd);
+        typedef typename Approximate_predicate::Spline_traits Traits;
+        std::array<typename Traits::FT, 4> eta, squared_area;
+        swap_energy_terms<Traits>(x.a, x.b, x.c, x.d, x.fa, x.fb, x.fc, x.fd, x.ga, x.gb, x.gc,
+                                  x.gd, eta, squared_area);
         const auto result =
-            Approximate_predicate()(translated_to_origin(ia, ia), translated_to_origin(ib, ia),
-                                    translated_to_origin(ic, ia), translated_to_origin(id, ia),
-                                    ifa0, ifb, ifc, ifd, iga0, igb, igc, igd);
-        if (is_certain(result))
+            Approximate_predicate::compare_terms(x.a, x.b, x.c, x.d, eta, squared_area);
+        if (is_certain(result)) {
+          ++stats.number_of_interval_stage_decisions;
+          if (decrease)
+            *decrease = decrease_enclosure(eta, squared_area);
           return get_certain(result);
+        }
       } catch (Uncertain_conversion_exception&) {
       }
     }
     ++stats.number_of_exact_evaluations;
     const typename Stages::To_exact to_exact;
-    return Exact_predicate()(to_exact(a), to_exact(b), to_exact(c), to_exact(d), to_exact(fa),
-                             to_exact(fb), to_exact(fc), to_exact(fd), to_exact(ga), to_exact(gb),
-                             to_exact(gc), to_exact(gd));
+    const auto ea = to_exact(a), eb = to_exact(b), ec = to_exact(c), ed = to_exact(d);
+    const auto efa = to_exact(fa), efb = to_exact(fb), efc = to_exact(fc), efd = to_exact(fd);
+    const auto ega = to_exact(ga), egb = to_exact(gb), egc = to_exact(gc), egd = to_exact(gd);
+    typedef typename Exact_predicate::Spline_traits Traits;
+    std::array<typename Traits::FT, 4> eta, squared_area;
+    swap_energy_terms<Traits>(ea, eb, ec, ed, efa, efb, efc, efd, ega, egb, egc, egd, eta,
+                              squared_area);
+    const result_type result = Exact_predicate::compare_terms(ea, eb, ec, ed, eta, squared_area);
+    if (decrease) {
+      Protect_FPU_rounding<true> protection;
+      *decrease = decrease_enclosure(eta, squared_area);
+    }
+    return result;
   }
 
 private:
+  // The data of the interval stage: converted to intervals and localized (see above).
+  template <class Point, class Value, class Gradient> struct Localized_approximation {
+    typedef typename Stages::To_approximate To_approximate;
+    typedef std::decay_t<decltype(std::declval<To_approximate>()(std::declval<Point>()))> IPoint;
+    typedef std::decay_t<decltype(std::declval<To_approximate>()(std::declval<Value>()))> IValue;
+    typedef std::decay_t<decltype(std::declval<To_approximate>()(std::declval<Gradient>()))>
+        IGradient;
+    IPoint a, b, c, d;
+    IValue fa, fb, fc, fd;
+    IGradient ga, gb, gc, gd;
+
+    Localized_approximation(const Point& pa, const Point& pb, const Point& pc, const Point& pd,
+                            const Value& va, const Value& vb, const Value& vc, const Value& vd,
+                            const Gradient& wa, const Gradient& wb, const Gradient& wc,
+                            const Gradient& wd) {
+      const To_approximate to_approximate;
+      const IPoint ia = to_approximate(pa), ib = to_approximate(pb), ic = to_approximate(pc),
+                   id = to_approximate(pd);
+      const IValue ifa = to_approximate(va);
+      const IGradient iga = to_approximate(wa);
+      fb = to_approximate(vb);
+      fc = to_approximate(vc);
+      fd = to_approximate(vd);
+      gb = to_approximate(wb);
+      gc = to_approximate(wc);
+      gd = to_approximate(wd);
+      remove_linear_part(ia, ib, ifa, iga, fb, gb);
+      remove_linear_part(ia, ic, ifa, iga, fc, gc);
+      remove_linear_part(ia, id, ifa, iga, fd, gd);
+      fa = ifa;
+      ga = iga;
+      remove_linear_part(ia, ia, ifa, iga, fa, ga);
+      a = translated_to_origin(ia, ia);
+      b = translated_to_origin(ib, ia);
+      c = translated_to_origin(ic, ia);
+      d = translated_to_origin(id, ia);
+    }
+  };
+
   Compare_swap_energy_statistics& counters() const { return shared_ ? *shared_ : own_; }
 
   mutable Compare_swap_energy_statistics own_;

@@ -19,6 +19,7 @@
 #include <CGAL/Data_dependent_triangulation/Flip_statistics.h>
 #include <CGAL/Data_dependent_triangulation/Swap_configuration.h>
 #include <CGAL/Data_dependent_triangulation/parameters.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/assertions.h>
 
@@ -92,7 +93,8 @@ template <class Adaptor, class Criterion, class Callback> class Swap_optimizer {
 
   struct Candidate {
     double decrease;
-    std::array<Vertex_handle, 4> vertices; // a, b, c, d
+    double certified_lower, certified_upper; // certified enclosure of the decrease
+    std::array<Vertex_handle, 4> vertices;   // a, b, c, d
   };
   // Larger decrease first; ties by the vertices, in the adaptor's deterministic order (rare: only
   // exactly equal decreases get there).
@@ -195,6 +197,7 @@ private:
     ++stats_.number_of_swaps;
     if (std::isfinite(evaluation.approximate_decrease))
       stats_.approximate_decrease += evaluation.approximate_decrease;
+    add_certified_decrease(evaluation);
     if (!callback_(static_cast<const Flip_statistics&>(stats_))) {
       stats_.stopped_early = true;
       return false;
@@ -202,15 +205,26 @@ private:
     return true;
   }
 
-  void push(const Configuration& q, double decrease) {
-    queue_.push(Candidate{decrease, q.vertices});
+  // The certified total decrease, summed in interval arithmetic (directed rounding): an
+  // enclosure of the exact sum of the exact per-swap decreases.
+  void add_certified_decrease(const Swap_evaluation& evaluation) {
+    typedef Interval_nt<true> I;
+    const I total = I(stats_.certified_decrease_lower, stats_.certified_decrease_upper) +
+                    I(evaluation.certified_decrease_lower, evaluation.certified_decrease_upper);
+    stats_.certified_decrease_lower = total.inf();
+    stats_.certified_decrease_upper = total.sup();
+  }
+
+  void push(const Configuration& q, const Swap_evaluation& evaluation) {
+    queue_.push(Candidate{evaluation.approximate_decrease, evaluation.certified_decrease_lower,
+                          evaluation.certified_decrease_upper, q.vertices});
   }
 
   void consider(const Edge& e) {
     Configuration q;
     Swap_evaluation evaluation;
     if (decide(e, q, evaluation))
-      push(q, evaluation.approximate_decrease);
+      push(q, evaluation);
   }
 
   void run_priority_queue() {
@@ -233,13 +247,15 @@ private:
           continue;
         evaluation.comparison = SMALLER;
         evaluation.approximate_decrease = top.decrease;
+        evaluation.certified_decrease_lower = top.certified_lower;
+        evaluation.certified_decrease_upper = top.certified_upper;
       } else {
         // The criterion looks beyond the quadrilateral, whose surroundings may have changed since
         // the candidate was queued: evaluate again, and queue again if the decrease changed.
         if (!decide(e, q, evaluation))
           continue;
         if (evaluation.approximate_decrease != top.decrease) {
-          push(q, evaluation.approximate_decrease);
+          push(q, evaluation);
           continue;
         }
       }

@@ -50,6 +50,12 @@ public:
   }
 
   std::size_t number_of_exact_evaluations() const { return compare_.number_of_exact_evaluations(); }
+  std::size_t number_of_double_stage_decisions() const {
+    return compare_.number_of_double_stage_decisions();
+  }
+  std::size_t number_of_interval_stage_decisions() const {
+    return compare_.number_of_interval_stage_decisions();
+  }
   std::size_t number_of_comparisons() const { return compare_.number_of_calls(); }
 
 private:
@@ -65,8 +71,15 @@ private:
     const auto ga = get(gradients_, v[0]), gb = get(gradients_, v[1]), gc = get(gradients_, v[2]),
                gd = get(gradients_, v[3]);
     Swap_evaluation result;
-    if (!approximate_only)
-      result.comparison = compare_(a, b, c, d, fa, fb, fc, fd, ga, gb, gc, gd);
+    if (!approximate_only) {
+      Certified_swap_decrease decrease;
+      result.comparison =
+          compare_.compare_with_decrease(a, b, c, d, fa, fb, fc, fd, ga, gb, gc, gd, decrease);
+      if (result.comparison == SMALLER) {
+        result.certified_decrease_lower = decrease.lower;
+        result.certified_decrease_upper = decrease.upper;
+      }
+    }
     if (approximate_only || result.comparison == SMALLER)
       result.approximate_decrease = approximate_swap_energy_decrease<SplineTraits, K>(
           a, b, c, d, fa, fb, fc, fd, ga, gb, gc, gd);
