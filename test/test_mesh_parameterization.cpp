@@ -675,4 +675,56 @@ TEST(Parameter_domain_remeshing, simple_cartesian_kernel) {
   }
 }
 
+// --- Scale work (issue 12): one preconditioner for the u and v solves.
+
+/// CGAL's mean value parameterization of `m` (square border at its sharpest corner) with the
+/// solver traits given.
+template <class SolverTraits> std::vector<Point_2> mean_value_uv(Mesh& m) {
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  typedef SMP::Square_border_arc_length_parameterizer_3<Mesh> Border;
+  UV_map uv = m.add_property_map<Vertex, Point_2>("v:test_uv", Point_2(0, 0)).first;
+  const auto bhd = DDT::internal::sharpest_border_halfedge(m, m.points());
+  const SMP::Error_code code = SMP::parameterize(
+      m, SMP::Mean_value_coordinates_parameterizer_3<Mesh, Border, SolverTraits>(), bhd, uv);
+  std::vector<Point_2> out;
+  if (code == SMP::OK)
+    for (Vertex v : m.vertices())
+      out.push_back(uv[v]);
+  m.remove_property_map(uv);
+  return out;
+}
+
+// Factorizing once for u and v gives CGAL's default solution bit for bit.
+TEST(Mesh_parameterization, one_factorization_equals_cgal_default_bit_for_bit) {
+  Mesh m = grid_mesh(
+      30, [](double x, double y) { return 0.3 * std::sin(3 * x) * std::cos(2 * y); },
+      [](double t) { return t * t * (3 - 2 * t); });
+  const std::vector<Point_2> once = mean_value_uv<DDT::internal::Factorize_once_solver_traits>(m);
+  const std::vector<Point_2> twice =
+      mean_value_uv<CGAL::Eigen_solver_traits<DDT::internal::BiCGSTAB_incomplete_lut>>(m);
+  ASSERT_EQ(once.size(), m.number_of_vertices());
+  ASSERT_EQ(once.size(), twice.size());
+  for (std::size_t i = 0; i < once.size(); ++i)
+    ASSERT_TRUE(once[i] == twice[i]) << "vertex " << i;
+}
+
+// Another matrix (even at the same address) is factorized again.
+TEST(Mesh_parameterization, one_factorization_refactorizes_another_matrix) {
+  typedef DDT::internal::Factorize_once_solver_traits Traits;
+  Traits traits;
+  Traits::Matrix a(3); // the square constructor (see Square_eigen_sparse_matrix)
+  for (int i = 0; i < 3; ++i)
+    a.set_coef(i, i, 2.0, true);
+  Traits::Vector b(3), x(3);
+  for (int i = 0; i < 3; ++i)
+    b[i] = 1;
+  double d = 0;
+  ASSERT_TRUE(traits.linear_solver(a, b, x, d));
+  EXPECT_DOUBLE_EQ(x[0], 0.5);
+  a.set_coef(0, 0, 4.0); // same object, new entries
+  ASSERT_TRUE(traits.linear_solver(a, b, x, d));
+  EXPECT_DOUBLE_EQ(x[0], 0.25);
+  EXPECT_DOUBLE_EQ(x[1], 0.5);
+}
+
 } // namespace mesh_parameterization_test

@@ -21,6 +21,7 @@
 #include <iostream>
 #include <map>
 #include <numeric>
+#include <queue>
 #include <string>
 #include <utility>
 #include <vector>
@@ -606,6 +607,126 @@ TEST(Meshless_parameterization, nefertiti_vertices) {
               << r.number_of_other_boundary_candidates << ", flipped "
               << r.number_of_flipped_local_triangles << " of " << r.number_of_local_triangles
               << "\n";
+  }
+}
+
+// --- Scale work (issue 12): parallel runs, the iterative solve, the orientation heap.
+
+/// The reconstruction default weights on `c` with the concurrency tag and linear solver given.
+template <class ConcurrencyTag>
+DDT::Meshless_parameterization_result
+parameterize_with(const Cloud& c, std::vector<Epick::Point_2>& uv,
+                  DDT::Meshless_linear_solver solver = DDT::Meshless_linear_solver::automatic) {
+  return DDT::meshless_parameterize<ConcurrencyTag>(
+      c.points, uv,
+      DDT::parameters::number_of_neighbours(16,
+                                            DDT::parameters::parameter_domain_border(
+                                                DDT::Parameter_domain_border::square,
+                                                DDT::parameters::meshless_linear_solver(solver))));
+}
+
+/// A cloud with noise of the order of the spacing: folded rings, fallback weights and enlarged
+/// rings all occur.
+Cloud noisy_saddle_cloud() {
+  Portable_rng rng(77);
+  Cloud c = make_disk_cloud(21, 80, 1500, saddle);
+  for (SC::Point_3& q : c.points)
+    q = SC::Point_3(q.x(), q.y(), q.z() + rng.uniform(-0.015, 0.015));
+  return c;
+}
+
+#ifdef CGAL_LINKED_WITH_TBB
+TEST(Meshless_parameterization, parallel_equals_sequential_bit_for_bit) {
+  for (const Cloud& c : {make_disk_cloud(31, 50, 1500, cap), noisy_saddle_cloud()}) {
+    std::vector<Epick::Point_2> sequential, parallel;
+    const auto s = parameterize_with<CGAL::Sequential_tag>(c, sequential);
+    const auto p = parameterize_with<CGAL::Parallel_tag>(c, parallel);
+    ASSERT_EQ(s.status, Status::success) << s.message;
+    ASSERT_EQ(p.status, Status::success) << p.message;
+    ASSERT_EQ(parallel.size(), sequential.size());
+    for (std::size_t i = 0; i < sequential.size(); ++i)
+      ASSERT_TRUE(parallel[i] == sequential[i]) << "point " << i;
+    EXPECT_EQ(p.boundary, s.boundary);
+    EXPECT_EQ(p.number_of_fallback_points, s.number_of_fallback_points);
+    EXPECT_EQ(p.number_of_flipped_local_triangles, s.number_of_flipped_local_triangles);
+    EXPECT_EQ(p.number_of_local_triangles, s.number_of_local_triangles);
+  }
+}
+#endif
+
+// The iterative solve stops at a relative residual of 1e-12 (2-norm); the matrix is a
+// well-conditioned M-matrix at this size, so the parameter points agree with the LU solve to
+// 1e-9 (a thousandth of a millionth of the domain), and the quality counts are the same.
+TEST(Meshless_parameterization, iterative_solve_equals_lu_within_its_tolerance) {
+  const Cloud c = make_disk_cloud(41, 60, 2500, saddle);
+  std::vector<Epick::Point_2> lu, iterative;
+  const auto a =
+      parameterize_with<CGAL::Sequential_tag>(c, lu, DDT::Meshless_linear_solver::sparse_lu);
+  const auto b =
+      parameterize_with<CGAL::Sequential_tag>(c, iterative, DDT::Meshless_linear_solver::iterative);
+  ASSERT_EQ(a.status, Status::success) << a.message;
+  ASSERT_EQ(b.status, Status::success) << b.message;
+  double largest = 0;
+  for (std::size_t i = 0; i < lu.size(); ++i)
+    largest = std::max(largest, std::sqrt(CGAL::squared_distance(lu[i], iterative[i])));
+  EXPECT_LT(largest, 1e-9);
+  EXPECT_GT(largest, 0.); // it really iterated
+  EXPECT_EQ(a.number_of_flipped_local_triangles, b.number_of_flipped_local_triangles);
+}
+
+/// The former orientation pass: lazy Prim with a heap of all candidate edges.
+std::vector<int> lazy_prim_signs(const DDT::internal::Meshless_index_lists& graph,
+                                 const std::vector<std::array<double, 3>>& normals) {
+  std::vector<int> sign(graph.size(), 0);
+  std::priority_queue<std::pair<double, std::pair<std::size_t, std::size_t>>> queue;
+  auto push = [&](std::size_t i) {
+    for (const std::size_t* j = graph.begin(i); j != graph.end(i); ++j)
+      if (sign[*j] == 0)
+        queue.push({std::abs(DDT::internal::dot(normals[i], normals[*j])), {i, *j}});
+  };
+  sign[0] = 1;
+  push(0);
+  while (!queue.empty()) {
+    const auto top = queue.top();
+    queue.pop();
+    const std::size_t i = top.second.first, j = top.second.second;
+    if (sign[j] != 0)
+      continue;
+    sign[j] = DDT::internal::dot(normals[i], normals[j]) >= 0 ? sign[i] : -sign[i];
+    push(j);
+  }
+  return sign;
+}
+
+// The indexed heap picks the same tree edges as the lazy heap, ties included (normals drawn from
+// a few directions, so that many |n_i . n_j| are equal).
+TEST(Meshless_parameterization, normal_orientation_heap_equals_lazy_prim) {
+  Portable_rng rng(5);
+  for (int round = 0; round < 20; ++round) {
+    const std::size_t n = 300;
+    std::vector<std::vector<std::size_t>> lists(n);
+    for (std::size_t i = 1; i < n; ++i)
+      lists[i].push_back(std::size_t(rng.integer(0, int(i) - 1))); // connected
+    for (int e = 0; e < 900; ++e)
+      lists[std::size_t(rng.integer(0, int(n) - 1))].push_back(
+          std::size_t(rng.integer(0, int(n) - 1)));
+    DDT::internal::Meshless_index_lists neighbours;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j : lists[i])
+        if (j != i)
+          neighbours.items.push_back(j);
+      neighbours.offsets.push_back(neighbours.items.size());
+    }
+    const DDT::internal::Meshless_index_lists graph = DDT::internal::symmetrized(neighbours);
+    std::vector<std::array<double, 3>> normals(n);
+    for (auto& v : normals) {
+      const int d = rng.integer(0, 3);
+      const double s = rng.integer(0, 1) ? 1 : -1;
+      v = {{s * (d == 0 ? 1. : 0.6), s * (d == 1 ? 0.8 : 0.), s * (d == 2 ? 0.8 : 0.)}};
+    }
+    ASSERT_EQ(DDT::internal::propagated_normal_signs(graph, normals),
+              lazy_prim_signs(graph, normals))
+        << "round " << round;
   }
 }
 

@@ -2,7 +2,9 @@
 // every sample a vertex, a disk, the parameter domain's orientation; bad input reported.
 #include "test_random.h"
 
+#include <CGAL/Data_dependent_triangulation/Discrete_curvature_criterion_3.h>
 #include <CGAL/flip_border_chords.h>
+#include <CGAL/optimize_triangle_mesh.h>
 #include <CGAL/triangulate_parameterized_points.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -12,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -186,6 +189,68 @@ TEST(Point_cloud_triangulation, border_chords_are_swapped_away) {
   quad.add_face(p0, p1, p2);
   quad.add_face(p0, p2, p3);
   EXPECT_EQ(DDT::flip_border_chords(quad), 1u); // p0-p2 cannot go: p1-p3 is a chord too
+}
+
+// --- Scale work (issue 12): the memo of swap evaluations.
+
+/// The criterion without its `evaluation_reads_only_configuration()`: the flipper then evaluates
+/// every configuration afresh.
+struct Without_memo {
+  const DDT::Discrete_curvature_criterion_3<Mesh>& criterion;
+  static constexpr bool uses_outer_vertices = true;
+  static constexpr bool uses_vertex_rings = true;
+  template <class Q> DDT::Swap_evaluation evaluate(const Q& q) const {
+    return criterion.evaluate(q);
+  }
+  template <class Q> double approximate_decrease(const Q& q) const {
+    return criterion.approximate_decrease(q);
+  }
+  std::size_t number_of_exact_evaluations() const {
+    return criterion.number_of_exact_evaluations();
+  }
+};
+
+std::vector<std::array<std::size_t, 3>> faces_of(const Mesh& m) {
+  std::vector<std::array<std::size_t, 3>> faces;
+  for (auto f : m.faces()) {
+    std::array<std::size_t, 3> t;
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+      t[std::size_t(k++)] = std::size_t(v);
+    faces.push_back(t);
+  }
+  return faces;
+}
+
+// The memo answers only configurations it has evaluated: the same swaps in the same order, the
+// same statistics, the same mesh, as evaluating every configuration afresh.
+TEST(Point_cloud_triangulation, swap_memo_makes_the_same_swaps) {
+  const Saddle_samples s = saddle(3000, 17);
+  std::vector<K::Point_2> jittered = s.uv;
+  Portable_rng rng(3);
+  for (K::Point_2& q : jittered) // a crinkly triangulation: many swaps
+    q = K::Point_2(q.x() + rng.uniform(-4e-3, 4e-3), q.y() + rng.uniform(-4e-3, 4e-3));
+  Mesh with_memo;
+  ASSERT_EQ(DDT::triangulate_parameterized_points(s.points, jittered, with_memo).status,
+            Status::success);
+  Mesh without_memo = with_memo;
+  const auto cost = DDT::Discrete_curvature_cost::absolute_mean_curvature;
+  DDT::Discrete_curvature_criterion_3<Mesh> memoized(with_memo, cost), plain(without_memo, cost);
+  ASSERT_TRUE(memoized.evaluation_reads_only_configuration());
+  Without_memo fresh{plain};
+  const DDT::Flip_statistics a = DDT::optimize_triangle_mesh(with_memo, memoized);
+  const DDT::Flip_statistics b = DDT::optimize_triangle_mesh(without_memo, fresh);
+  EXPECT_GT(a.number_of_swaps, 100u);
+  EXPECT_EQ(a.number_of_swaps, b.number_of_swaps);
+  EXPECT_EQ(a.number_of_evaluations, b.number_of_evaluations);
+  EXPECT_EQ(a.number_of_invalid_candidates, b.number_of_invalid_candidates);
+  EXPECT_EQ(a.number_of_exact_evaluations, b.number_of_exact_evaluations);
+  EXPECT_EQ(a.approximate_decrease, b.approximate_decrease);
+  EXPECT_EQ(faces_of(with_memo), faces_of(without_memo));
+  // Vertex costs read the rings: no memo.
+  EXPECT_FALSE(DDT::Discrete_curvature_criterion_3<Mesh>(
+                   with_memo, DDT::Discrete_curvature_cost::total_curvature)
+                   .evaluation_reads_only_configuration());
 }
 
 } // namespace point_cloud_triangulation_test

@@ -4,27 +4,23 @@
 #ifndef CGAL_DATA_DEPENDENT_TRIANGULATION_MESHLESS_PARAMETERIZATION_H
 #define CGAL_DATA_DEPENDENT_TRIANGULATION_MESHLESS_PARAMETERIZATION_H
 
+#include <CGAL/Data_dependent_triangulation/internal/Meshless_linear_solve.h>
+#include <CGAL/Data_dependent_triangulation/internal/Meshless_neighbourhoods.h>
 #include <CGAL/Data_dependent_triangulation/internal/Meshless_parameterization_impl.h>
 #include <CGAL/Data_dependent_triangulation/parameters.h>
 
-#include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Search_traits_adapter.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
-
-#include <Eigen/Sparse>
-#include <Eigen/SparseLU>
+#include <CGAL/tags.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <iterator>
-#include <queue>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -153,6 +149,7 @@ struct meshless_weights_t {};
 struct inverse_distance_power_t {};
 struct boundary_points_t {};
 struct boundary_parameters_t {};
+struct meshless_linear_solver_t {};
 } // namespace internal_np
 
 namespace parameters {
@@ -173,6 +170,10 @@ CGAL_DDT_PACKAGE_PARAMETER(boundary_points, std::vector<std::size_t>)
 /// the same order (default: placed on the `parameter_domain_border` by chord length). Should
 /// form a convex polygon for the map to be one-to-one.
 CGAL_DDT_PACKAGE_PARAMETER(boundary_parameters, Meshless_boundary_parameters)
+/// \ingroup PkgDataDependentTriangulationPipeline
+/// Named parameter of `meshless_parameterize()`: the `Meshless_linear_solver` of the sparse
+/// system (default `Meshless_linear_solver::automatic`).
+CGAL_DDT_PACKAGE_PARAMETER(meshless_linear_solver, Meshless_linear_solver)
 } // namespace parameters
 
 /*!
@@ -226,6 +227,14 @@ consistent by propagation along a maximum-|n_i . n_j| spanning tree of the symme
 graph, and globally so that their sum has a positive dot product with the loop's vector area
 (Stokes: for a consistently oriented surface it is the integral of its normal).
 
+Storage and concurrency: neighbourhoods, rings and weights are kept in compressed rows (no heap
+block per point); the neighbourhoods are freed once the weights are known. With
+`ConcurrencyTag` = `CGAL::Parallel_tag` (oneTBB, `CGAL_LINKED_WITH_TBB`) the k-nearest-neighbour
+queries and the local rings and ring weights run on all cores; every point's result is computed
+by the same code from the same data, so the output is that of `CGAL::Sequential_tag` bit for bit.
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
+        `CGAL::Parallel_if_available_tag`
 \tparam PointRange a range of items from which `point_map` gives 3D points
 \tparam Point_2 a 2D point type constructible from two `double`
 \param points the point cloud, n points
@@ -241,18 +250,20 @@ graph, and globally so that their sum has a positive dot product with the loop's
   - `parameters::inverse_distance_power` (default 1)
   - `parameters::parameter_domain_border` (default `Parameter_domain_border::circle`)
   - `parameters::boundary_points`, `parameters::boundary_parameters` (default: automatic)
+  - `parameters::meshless_linear_solver` (default `Meshless_linear_solver::automatic`)
 
 \return the status (never throws or aborts for bad data), a message naming offending points, the
         boundary loop, and the flipped-triangle quality count.
 
 Complexity: O(n log n) for the kd-tree, O(n k log k) for the local triangulations, then the sparse
-LU factorisation (COLAMD ordering). Deterministic: the same input gives the same output.
+LU factorisation (COLAMD ordering); O(n log n) for the orientation of the local planes (an indexed
+heap, O(n) memory). Deterministic: the same input gives the same output.
 Terminates on every input. Limitations: the automatic boundary is that of a reconstruction
 (strongly concave stretches may be bridged; pass `boundary_points` then); the one-to-one property of
 Floater's theorem holds for the linear system, not necessarily for a Delaunay triangulation of
 the uv points.
 */
-template <class PointRange, class Point_2,
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class Point_2,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Meshless_parameterization_result
 meshless_parameterize(const PointRange& points, std::vector<Point_2>& uv,
@@ -288,6 +299,9 @@ meshless_parameterize(const PointRange& points, std::vector<Point_2>& uv,
   const std::vector<std::pair<double, double>> given_uv =
       choose_parameter(get_parameter(np, internal_np::boundary_parameters_t()),
                        std::vector<std::pair<double, double>>());
+  const Meshless_linear_solver linear_solver =
+      choose_parameter(get_parameter(np, internal_np::meshless_linear_solver_t()),
+                       Meshless_linear_solver::automatic);
 
   Meshless_parameterization_result result;
   uv.clear();
@@ -338,97 +352,44 @@ meshless_parameterize(const PointRange& points, std::vector<Point_2>& uv,
                                                 ", at least 3 are needed");
   const std::size_t k = std::min(requested_k, n - 1);
 
-  // --- Neighbourhoods: kd-tree over point indices.
-  typedef CGAL::Pointer_property_map<IK::Point_3>::type Index_map;
-  typedef CGAL::Search_traits_3<IK> Base_traits;
-  typedef CGAL::Search_traits_adapter<std::size_t, Index_map, Base_traits> Traits;
-  typedef CGAL::Distance_adapter<std::size_t, Index_map, CGAL::Euclidean_distance<Base_traits>>
-      Distance;
-  typedef CGAL::Orthogonal_k_neighbor_search<Traits, Distance> Search;
-  const Index_map index_map = CGAL::make_property_map(p);
-  std::vector<std::size_t> ids(n);
+  // --- Neighbourhoods: kd-tree over point indices, then the symmetrized graph (connectivity
+  // and normal propagation).
+  const internal::Meshless_point_search search(p);
+  internal::Meshless_index_lists neighbors =
+      internal::meshless_neighbours<ConcurrencyTag>(search, n, k, radius);
   for (std::size_t i = 0; i < n; ++i)
-    ids[i] = i;
-  typename Search::Tree tree(ids.begin(), ids.end(), typename Search::Splitter(),
-                             Traits(index_map));
-  tree.build();
-  const Distance distance(index_map);
-  // The `count` nearest other points of p_i, sorted by (distance, index): deterministic.
-  auto nearest = [&](std::size_t i, std::size_t count, std::vector<std::size_t>& out) {
-    std::vector<std::pair<double, std::size_t>> sorted;
-    Search search(tree, p[i], unsigned(count + 1), 0, true, distance);
-    for (const auto& hit : search)
-      if (hit.first != i)
-        sorted.emplace_back(CGAL::squared_distance(p[i], p[hit.first]), hit.first);
-    std::sort(sorted.begin(), sorted.end());
-    if (sorted.size() > count)
-      sorted.resize(count);
-    out.clear();
-    for (const auto& e : sorted)
-      out.push_back(e.second);
-  };
-  std::vector<std::vector<std::size_t>> neighbors(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (radius > 0) {
-      std::vector<std::size_t> found;
-      CGAL::Fuzzy_sphere<Traits> ball(p[i], radius, 0., Traits(index_map));
-      tree.search(std::back_inserter(found), ball);
-      std::vector<std::pair<double, std::size_t>> sorted;
-      for (std::size_t j : found)
-        if (j != i)
-          sorted.emplace_back(CGAL::squared_distance(p[i], p[j]), j);
-      std::sort(sorted.begin(), sorted.end());
-      for (const auto& e : sorted)
-        neighbors[i].push_back(e.second);
-    } else {
-      nearest(i, k, neighbors[i]);
-    }
-    if (neighbors[i].size() < 3)
+    if (neighbors.size(i) < 3)
       return fail(Status::too_few_neighbours,
-                  name(i) + " has " + std::to_string(neighbors[i].size()) +
+                  name(i) + " has " + std::to_string(neighbors.size(i)) +
                       " neighbours within neighbor_radius, at least 3 needed");
-  }
-  // Symmetrized graph: connectivity and normal propagation.
-  std::vector<std::vector<std::size_t>> adjacency(neighbors);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j : neighbors[i])
-      adjacency[j].push_back(i);
-  for (auto& a : adjacency) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-  }
+  const internal::Meshless_index_lists adjacency = internal::symmetrized(neighbors);
   {
-    std::vector<char> reached(n, 0);
-    std::vector<std::size_t> stack{0};
-    reached[0] = 1;
-    std::size_t count = 1;
-    while (!stack.empty()) {
-      const std::size_t i = stack.back();
-      stack.pop_back();
-      for (std::size_t j : adjacency[i])
-        if (!reached[j]) {
-          reached[j] = 1;
-          ++count;
-          stack.push_back(j);
-        }
-    }
-    if (count < n) {
-      std::size_t first = 0;
-      while (reached[first])
-        ++first;
+    std::size_t first = 0;
+    const std::size_t count = internal::reached_from_first_point(adjacency, first);
+    if (count < n)
       return fail(Status::disconnected_neighbourhood_graph,
                   "the neighbourhood graph is not connected: " + name(first) +
                       " is not connected to point 0 (" + std::to_string(n - count) +
                       " points unreached)");
-    }
   }
 
-  // --- Local rings.
-  std::vector<internal::Meshless_local_ring> rings(n);
-  for (std::size_t i = 0; i < n; ++i)
-    if (!internal::compute_local_ring(p, i, neighbors[i], rings[i]))
+  // --- Local rings, with their weights for the ring weight kinds.
+  const bool ring_weights = weights_kind == Meshless_weights::shape_preserving ||
+                            weights_kind == Meshless_weights::mean_value;
+  internal::Meshless_rings rings;
+  {
+    const internal::Meshless_ring_weights kind =
+        !ring_weights ? internal::Meshless_ring_weights::none
+        : weights_kind == Meshless_weights::shape_preserving
+            ? internal::Meshless_ring_weights::shape_preserving
+            : internal::Meshless_ring_weights::mean_value;
+    const std::size_t degenerate =
+        internal::meshless_rings<ConcurrencyTag>(p, neighbors, kind, rings);
+    if (degenerate < n)
       return fail(Status::degenerate_neighbourhood,
-                  "the neighbours of " + name(i) + " are collinear in its least-squares plane");
+                  "the neighbours of " + name(degenerate) +
+                      " are collinear in its least-squares plane");
+  }
 
   // --- Boundary loop and its parameters.
   std::vector<std::array<double, 2>> boundary_uv;
@@ -513,95 +474,81 @@ meshless_parameterize(const PointRange& points, std::vector<Point_2>& uv,
   }
 
   // --- Non-boundary points with an open ring (one-sided neighbourhoods, e.g. next to a sparser
-  // region) get rings from 2k, 4k, 8k nearest neighbours until the ring closes.
+  // region) get rings from 2k, 4k, 8k nearest neighbours until the ring closes (few points:
+  // sequential).
   std::vector<char> on_boundary(n, 0);
   for (std::size_t i : loop)
     on_boundary[i] = 1;
+  std::map<std::size_t, internal::Meshless_local_ring> enlarged_rings;
   {
     std::vector<std::size_t> more;
     internal::Meshless_local_ring enlarged;
     for (std::size_t i = 0; i < n; ++i) {
-      if (on_boundary[i] || rings[i].closed)
+      if (on_boundary[i] || rings.closed[i])
         continue;
-      for (std::size_t count = 2 * neighbors[i].size();; count *= 2) {
-        nearest(i, std::min(count, n - 1), more);
+      for (std::size_t count = 2 * neighbors.size(i);; count *= 2) {
+        search.nearest(i, std::min(count, n - 1), more);
         if (internal::compute_local_ring(p, i, more, enlarged) && enlarged.closed) {
-          rings[i] = enlarged;
+          enlarged_rings[i] = enlarged;
           break;
         }
-        if (count >= 8 * neighbors[i].size() || count >= n - 1)
+        if (count >= 8 * neighbors.size(i) || count >= n - 1)
           break;
       }
     }
   }
 
-  // --- Weights of the non-boundary points.
-  std::vector<std::vector<std::pair<std::size_t, double>>> rows(n);
-  std::vector<double> w;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (on_boundary[i])
-      continue;
-    const internal::Meshless_local_ring& r = rings[i];
-    const bool ring_weights = weights_kind == Meshless_weights::shape_preserving ||
-                              weights_kind == Meshless_weights::mean_value;
-    bool ok = false;
-    if (ring_weights && r.closed) {
-      ok = weights_kind == Meshless_weights::shape_preserving
-               ? internal::shape_preserving_weights(r.ring_coordinates, w)
-               : internal::mean_value_weights(r.ring_coordinates, w);
-      for (double x : w)
-        ok = ok && std::isfinite(x) && x > 0;
-      if (ok)
-        for (std::size_t a = 0; a < r.ring.size(); ++a)
-          rows[i].emplace_back(r.ring[a], w[a]);
-    }
-    if (ring_weights && !ok)
-      ++result.number_of_fallback_points;
-    if (!ok) {
-      // Distance weights on all neighbours; also the fallback of open rings and of ring weights
-      // that are not all finite and positive in floating point.
-      const double q = weights_kind == Meshless_weights::uniform            ? 0.
-                       : weights_kind == Meshless_weights::inverse_distance ? power
-                                                                            : 1.;
-      // Distances relative to the nearest neighbour (neighbours are sorted by distance): the
-      // normalised weights are the same, and d^-q cannot overflow for tiny clouds.
-      const double nearest_distance =
-          std::sqrt(CGAL::squared_distance(p[i], p[neighbors[i].front()]));
-      double sum = 0;
-      rows[i].clear();
-      for (std::size_t j : neighbors[i]) {
-        const double d = std::sqrt(CGAL::squared_distance(p[i], p[j]));
-        const double wij = q == 0 ? 1. : std::pow(d / nearest_distance, -q);
-        rows[i].emplace_back(j, wij);
-        sum += wij;
+  // --- Weights of the non-boundary points, in compressed rows; the neighbourhoods and the ring
+  // weights are not needed after this.
+  internal::Meshless_index_lists row_points;
+  std::vector<double> row_weights;
+  {
+    std::vector<double> w;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!on_boundary[i]) {
+        const auto enlarged = enlarged_rings.find(i);
+        bool ok = false;
+        if (enlarged != enlarged_rings.end()) {
+          const internal::Meshless_local_ring& r = enlarged->second;
+          ok = ring_weights && internal::finite_positive_ring_weights(
+                                   weights_kind == Meshless_weights::shape_preserving
+                                       ? internal::Meshless_ring_weights::shape_preserving
+                                       : internal::Meshless_ring_weights::mean_value,
+                                   r.ring_coordinates, w);
+          if (ok) {
+            row_points.items.insert(row_points.items.end(), r.ring.begin(), r.ring.end());
+            row_weights.insert(row_weights.end(), w.begin(), w.end());
+          }
+        } else if (ring_weights && rings.has_weights[i]) {
+          ok = true;
+          const std::size_t first = rings.points.offsets[i], last = rings.points.offsets[i + 1];
+          row_points.items.insert(row_points.items.end(), rings.points.items.begin() + first,
+                                  rings.points.items.begin() + last);
+          row_weights.insert(row_weights.end(), rings.weights.begin() + first,
+                             rings.weights.begin() + last);
+        }
+        if (ring_weights && !ok)
+          ++result.number_of_fallback_points;
+        if (!ok)
+          internal::append_distance_weights(p, i, neighbors.begin(i), neighbors.end(i),
+                                            weights_kind == Meshless_weights::uniform ? 0.
+                                            : weights_kind == Meshless_weights::inverse_distance
+                                                ? power
+                                                : 1.,
+                                            row_points.items, row_weights);
       }
-      for (auto& e : rows[i])
-        e.second /= sum;
+      row_points.offsets.push_back(row_points.items.size());
     }
   }
+  neighbors = internal::Meshless_index_lists();
+  std::vector<double>().swap(rings.weights);
 
   // --- Every interior point must reach the boundary through positive weights.
   {
-    std::vector<std::vector<std::size_t>> reverse(n);
-    for (std::size_t i = 0; i < n; ++i)
-      for (const auto& e : rows[i])
-        if (e.second > 0)
-          reverse[e.first].push_back(i);
-    std::vector<char> reached(on_boundary);
-    std::vector<std::size_t> stack(loop);
-    while (!stack.empty()) {
-      const std::size_t j = stack.back();
-      stack.pop_back();
-      for (std::size_t i : reverse[j])
-        if (!reached[i]) {
-          reached[i] = 1;
-          stack.push_back(i);
-        }
-    }
-    for (std::size_t i = 0; i < n; ++i)
-      if (!reached[i])
-        return fail(Status::disconnected_neighbourhood_graph,
-                    name(i) + " is not connected to the boundary through its neighbourhoods");
+    const std::size_t unreached = internal::first_point_not_reaching(row_points, row_weights, loop);
+    if (unreached < n)
+      return fail(Status::disconnected_neighbourhood_graph,
+                  name(unreached) + " is not connected to the boundary through its neighbourhoods");
   }
 
   // --- The sparse system of the interior points.
@@ -609,77 +556,24 @@ meshless_parameterize(const PointRange& points, std::vector<Point_2>& uv,
   for (std::size_t a = 0; a < loop.size(); ++a)
     solution[loop[a]] = boundary_uv[a];
   {
-    std::vector<std::size_t> unknown(n, internal::meshless_no_index);
-    std::size_t m = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      if (!on_boundary[i])
-        unknown[i] = m++;
-    if (m > 0) {
-      typedef Eigen::SparseMatrix<double> Matrix;
-      std::vector<Eigen::Triplet<double>> triplets;
-      Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(m), 2);
-      for (std::size_t i = 0; i < n; ++i) {
-        if (on_boundary[i])
-          continue;
-        const Eigen::Index row = Eigen::Index(unknown[i]);
-        triplets.emplace_back(row, row, 1.);
-        for (const auto& e : rows[i]) {
-          if (on_boundary[e.first]) {
-            rhs(row, 0) += e.second * solution[e.first][0];
-            rhs(row, 1) += e.second * solution[e.first][1];
-          } else {
-            triplets.emplace_back(row, Eigen::Index(unknown[e.first]), -e.second);
-          }
-        }
-      }
-      Matrix matrix(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
-      matrix.setFromTriplets(triplets.begin(), triplets.end());
-      matrix.makeCompressed();
-      Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>> solver;
-      solver.analyzePattern(matrix);
-      solver.factorize(matrix);
-      if (solver.info() != Eigen::Success)
-        return fail(Status::singular_system,
-                    "sparse LU factorisation failed: " + solver.lastErrorMessage());
-      const Eigen::MatrixXd x = solver.solve(rhs);
-      if (solver.info() != Eigen::Success || !x.allFinite())
-        return fail(Status::singular_system, "sparse LU solve failed");
-      const double residual = (matrix * x - rhs).cwiseAbs().maxCoeff();
-      const double scale = std::max(1., rhs.cwiseAbs().maxCoeff());
-      if (!(residual <= 1e-8 * scale))
-        return fail(Status::singular_system,
-                    "the solution's residual " + std::to_string(residual) + " is too large");
-      for (std::size_t i = 0; i < n; ++i)
-        if (!on_boundary[i])
-          solution[i] = {{x(Eigen::Index(unknown[i]), 0), x(Eigen::Index(unknown[i]), 1)}};
-    }
+    std::string message;
+    if (!internal::solve_meshless_interior(row_points, row_weights, on_boundary, linear_solver,
+                                           solution, message))
+      return fail(Status::singular_system, message);
   }
+  row_points = internal::Meshless_index_lists();
+  std::vector<double>().swap(row_weights);
 
   // --- Quality: consistently oriented local planes, then flipped local triangles.
   {
-    std::vector<int> sign(n, 0);
-    // Prim's maximum spanning tree on |n_i . n_j| over the symmetrized graph, from point 0.
-    std::priority_queue<std::pair<double, std::pair<std::size_t, std::size_t>>> queue;
-    sign[0] = 1;
-    auto push = [&](std::size_t i) {
-      for (std::size_t j : adjacency[i])
-        if (sign[j] == 0)
-          queue.push({std::abs(internal::dot(rings[i].normal, rings[j].normal)), {i, j}});
-    };
-    push(0);
-    while (!queue.empty()) {
-      const auto top = queue.top();
-      queue.pop();
-      const std::size_t i = top.second.first, j = top.second.second;
-      if (sign[j] != 0)
-        continue;
-      sign[j] = internal::dot(rings[i].normal, rings[j].normal) >= 0 ? sign[i] : -sign[i];
-      push(j);
-    }
+    std::vector<std::array<double, 3>> normals = std::move(rings.normals);
+    for (const auto& e : enlarged_rings)
+      normals[e.first] = e.second.normal;
+    std::vector<int> sign = internal::propagated_normal_signs(adjacency, normals);
     const std::array<double, 3> area = internal::vector_area(p, loop);
     double alignment = 0;
     for (std::size_t i = 0; i < n; ++i)
-      alignment += sign[i] * internal::dot(rings[i].normal, area);
+      alignment += sign[i] * internal::dot(normals[i], area);
     if (alignment < 0)
       for (int& s : sign)
         s = -s;
@@ -693,13 +587,16 @@ meshless_parameterize(const PointRange& points, std::vector<Point_2>& uv,
     for (std::size_t i = 0; i < n; ++i) {
       if (on_boundary[i])
         continue;
-      const internal::Meshless_local_ring& r = rings[i];
-      const std::size_t d = r.ring.size();
-      const std::size_t triangles = r.closed ? d : d - 1;
+      const auto enlarged = enlarged_rings.find(i);
+      const bool found = enlarged != enlarged_rings.end();
+      const std::size_t* ring = found ? enlarged->second.ring.data() : rings.points.begin(i);
+      const std::size_t d = found ? enlarged->second.ring.size() : rings.points.size(i);
+      const bool closed = found ? enlarged->second.closed : rings.closed[i] != 0;
+      const std::size_t triangles = closed ? d : d - 1;
       const IK::Point_2 ui(solution[i][0], solution[i][1]);
       for (std::size_t a = 0; a < triangles; ++a) {
-        const auto& s0 = solution[r.ring[a]];
-        const auto& s1 = solution[r.ring[(a + 1) % d]];
+        const auto& s0 = solution[ring[a]];
+        const auto& s1 = solution[ring[(a + 1) % d]];
         const CGAL::Orientation o2 =
             CGAL::orientation(ui, IK::Point_2(s0[0], s0[1]), IK::Point_2(s1[0], s1[1]));
         ++result.number_of_local_triangles;

@@ -6,6 +6,7 @@
 
 #include <CGAL/Data_dependent_triangulation/Flip_statistics.h>
 #include <CGAL/Data_dependent_triangulation/internal/Face_graph_swap_adaptor.h>
+#include <CGAL/Data_dependent_triangulation/internal/Swap_evaluation_cache.h>
 #include <CGAL/Data_dependent_triangulation/internal/Swap_optimizer.h>
 #include <CGAL/Data_dependent_triangulation/parameters.h>
 #include <CGAL/Named_function_parameters.h>
@@ -43,6 +44,13 @@ Termination and monotonicity as for `optimize_triangulation_2()`: every swap str
 criterion's cost, so the optimization ends on every input; no swap creates a degenerate triangle.
 Determinism: candidates are ordered by approximate decrease, ties by the vertex indices of the
 mesh (`vertex_index_map`).
+
+A criterion may declare `bool evaluation_reads_only_configuration() const` returning `true` when
+its evaluation of a `Swap_configuration` depends only on the configuration's vertices, outer
+vertices and their points (as `Discrete_curvature_criterion_3` with
+`Discrete_curvature_cost::absolute_mean_curvature`): the flipper then keeps the last evaluation of
+each edge and answers a re-evaluation of the same configuration from it (the same decisions and
+statistics, fewer evaluations; 40 bytes per halfedge).
 
 \tparam TriangleMesh a model of `MutableFaceGraph` whose faces are all triangles
 \tparam SwapCriterion a model of `SwapCriterion` for
@@ -112,6 +120,13 @@ optimize_triangle_mesh(TriangleMesh& mesh, SwapCriterion& criterion,
                                             std::decay_t<decltype(ecm)>>
       Adaptor;
   Adaptor adaptor(mesh, vpm, vim, ecm, angle);
+  if (internal::evaluation_reads_only_configuration(criterion)) {
+    // Unchanged quadrilaterals are answered from a memo of their last evaluation: the same
+    // decisions, at a fraction of the evaluations.
+    internal::Swap_evaluation_cache<SwapCriterion, TriangleMesh, std::decay_t<decltype(vim)>>
+        cached(criterion, mesh, vim);
+    return internal::optimize_with_adaptor(adaptor, cached, np);
+  }
   return internal::optimize_with_adaptor(adaptor, criterion, np);
 }
 

@@ -43,7 +43,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -328,11 +330,63 @@ struct Square_eigen_sparse_matrix : CGAL::Eigen_sparse_matrix<double> {
   }
 };
 
+typedef Eigen::BiCGSTAB<CGAL::Eigen_sparse_matrix<double>::EigenType, Eigen::IncompleteLUT<double>>
+    BiCGSTAB_incomplete_lut;
+
 // CGAL's default solver of the iterative authalic method, with the matrix above.
-struct Iterative_authalic_solver_traits
-    : CGAL::Eigen_solver_traits<Eigen::BiCGSTAB<CGAL::Eigen_sparse_matrix<double>::EigenType,
-                                                Eigen::IncompleteLUT<double>>> {
+struct Iterative_authalic_solver_traits : CGAL::Eigen_solver_traits<BiCGSTAB_incomplete_lut> {
   typedef Square_eigen_sparse_matrix Matrix;
+};
+
+// CGAL's default solver of the fixed-border methods (BiCGSTAB with an incomplete LU
+// preconditioner, Eigen's default tolerance), which CGAL calls twice on the same matrix (for u,
+// then v) and so factorizes twice. This one keeps the preconditioner of the last matrix it
+// factorized and recomputes it only for another matrix (another address or other entries: a
+// 64-bit fingerprint of the pattern and the values). Same preconditioner, same iterations: the
+// solutions are those of CGAL's default bit for bit, at one factorization instead of two.
+struct Factorize_once_solver_traits : CGAL::Eigen_solver_traits<BiCGSTAB_incomplete_lut> {
+  typedef CGAL::Eigen_solver_traits<BiCGSTAB_incomplete_lut> Base;
+  using Base::Matrix;
+  using Base::NT;
+  using Base::Vector;
+
+  bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D) {
+    D = 1; // CGAL does not use homogeneous coordinates
+    const std::uint64_t print = fingerprint(A.eigen_object());
+    if (factorized_ != &A || fingerprint_ != print || !solver_ok_) {
+      solver().compute(A.eigen_object());
+      factorized_ = &A;
+      fingerprint_ = print;
+      solver_ok_ = solver().info() == Eigen::Success;
+      if (!solver_ok_)
+        return false;
+    }
+    X = solver().solve(B);
+    return solver().info() == Eigen::Success;
+  }
+
+private:
+  template <class SparseMatrix> static std::uint64_t fingerprint(const SparseMatrix& m) {
+    std::uint64_t h = 1469598103934665603ull; // FNV-1a over the rows, columns and value bits
+    auto mix = [&h](std::uint64_t x) {
+      h ^= x;
+      h *= 1099511628211ull;
+    };
+    mix(std::uint64_t(m.rows()));
+    for (Eigen::Index c = 0; c < m.outerSize(); ++c)
+      for (typename SparseMatrix::InnerIterator it(m, c); it; ++it) {
+        std::uint64_t bits;
+        const double value = it.value();
+        std::memcpy(&bits, &value, sizeof bits);
+        mix(std::uint64_t(it.index()) ^ (std::uint64_t(c) << 32));
+        mix(bits);
+      }
+    return h;
+  }
+
+  const Matrix* factorized_ = nullptr;
+  std::uint64_t fingerprint_ = 0;
+  bool solver_ok_ = false;
 };
 
 // Runs one CGAL parameterizer on a mesh whose internal vertex_point map holds the points.
@@ -342,16 +396,27 @@ SMP::Error_code run_cgal_parameterizer(TriangleMesh& mesh, Halfedge bhd, UVMap u
                                        unsigned int iterations) {
   switch (method) {
   case Mesh_parameterization_method::tutte_barycentric:
-    return SMP::parameterize(mesh, SMP::Barycentric_mapping_parameterizer_3<TriangleMesh, Border>(),
-                             bhd, uv);
+    return SMP::parameterize(
+        mesh,
+        SMP::Barycentric_mapping_parameterizer_3<TriangleMesh, Border,
+                                                 Factorize_once_solver_traits>(),
+        bhd, uv);
   case Mesh_parameterization_method::mean_value:
     return SMP::parameterize(
-        mesh, SMP::Mean_value_coordinates_parameterizer_3<TriangleMesh, Border>(), bhd, uv);
+        mesh,
+        SMP::Mean_value_coordinates_parameterizer_3<TriangleMesh, Border,
+                                                    Factorize_once_solver_traits>(),
+        bhd, uv);
   case Mesh_parameterization_method::discrete_conformal:
     return SMP::parameterize(
-        mesh, SMP::Discrete_conformal_map_parameterizer_3<TriangleMesh, Border>(), bhd, uv);
+        mesh,
+        SMP::Discrete_conformal_map_parameterizer_3<TriangleMesh, Border,
+                                                    Factorize_once_solver_traits>(),
+        bhd, uv);
   case Mesh_parameterization_method::discrete_authalic:
-    return SMP::parameterize(mesh, SMP::Discrete_authalic_parameterizer_3<TriangleMesh, Border>(),
+    return SMP::parameterize(mesh,
+                             SMP::Discrete_authalic_parameterizer_3<TriangleMesh, Border,
+                                                                    Factorize_once_solver_traits>(),
                              bhd, uv);
   case Mesh_parameterization_method::lscm:
     return SMP::parameterize(mesh, SMP::LSCM_parameterizer_3<TriangleMesh>(), bhd, uv);

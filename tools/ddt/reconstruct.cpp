@@ -39,6 +39,10 @@ namespace ddt {
 
 namespace {
 
+// The independent per-sample work of the pipeline (neighbourhoods, local rings) uses all cores
+// when oneTBB is linked; the results are those of the sequential run bit for bit.
+typedef CGAL::Parallel_if_available_tag Concurrency;
+
 enum class Flip_criterion {
   none,
   mean_curvature,
@@ -467,7 +471,7 @@ int reconstruct_command(const std::vector<std::string>& args) {
   // (1) Meshless parameterization.
   stages.begin("meshless parameterization");
   std::vector<Point_2> uv;
-  const auto meshless = DDT::meshless_parameterize(
+  const auto meshless = DDT::meshless_parameterize<Concurrency>(
       points, uv,
       DDT::parameters::number_of_neighbours(
           o.neighbours,

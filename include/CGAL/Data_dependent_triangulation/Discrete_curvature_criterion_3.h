@@ -173,6 +173,13 @@ public:
     return -cost_change<double>(q);
   }
 
+  /// `true` for `absolute_mean_curvature`, whose evaluation reads only the quadrilateral and its
+  /// outer vertices (not the vertex rings): `optimize_triangle_mesh()` then answers repeated
+  /// evaluations of an unchanged configuration from a memo.
+  bool evaluation_reads_only_configuration() const {
+    return cost_ == Discrete_curvature_cost::absolute_mean_curvature;
+  }
+
   /// Comparisons that the interval stage could not certify (answered `EQUAL`, no swap).
   std::size_t number_of_exact_evaluations() const { return uncertain_; }
 

@@ -68,18 +68,20 @@ inline std::array<double, 3> normalized(const std::array<double, 3>& a) {
 /// returns the DT neighbours of `center` in counterclockwise order. Returns false when the
 /// projected points are collinear (no 2D triangulation).
 inline bool compute_local_ring(const std::vector<Meshless_kernel::Point_3>& points,
-                               std::size_t center, const std::vector<std::size_t>& neighbors,
-                               Meshless_local_ring& out) {
+                               std::size_t center, const std::size_t* neighbors_begin,
+                               const std::size_t* neighbors_end, Meshless_local_ring& out) {
   typedef Meshless_kernel K;
   typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K> Vb;
   typedef CGAL::Triangulation_data_structure_2<Vb> Tds;
   typedef CGAL::Delaunay_triangulation_2<K, Tds> Dt;
 
+  const std::size_t* const neighbors = neighbors_begin;
+  const std::size_t count = std::size_t(neighbors_end - neighbors_begin);
   std::vector<K::Point_3> local;
-  local.reserve(neighbors.size() + 1);
+  local.reserve(count + 1);
   local.push_back(points[center]);
-  for (std::size_t j : neighbors)
-    local.push_back(points[j]);
+  for (std::size_t a = 0; a < count; ++a)
+    local.push_back(points[neighbors[a]]);
   K::Plane_3 plane;
   K::Point_3 centroid;
   CGAL::linear_least_squares_fitting_3(local.begin(), local.end(), plane, centroid,
@@ -97,7 +99,8 @@ inline bool compute_local_ring(const std::vector<Meshless_kernel::Point_3>& poin
   const auto center_vertex = dt.insert(K::Point_2(0., 0.));
   center_vertex->info() = center;
   auto hint = center_vertex->face();
-  for (std::size_t j : neighbors) {
+  for (std::size_t a = 0; a < count; ++a) {
+    const std::size_t j = neighbors[a];
     const std::array<double, 3> d{
         {points[j].x() - p.x(), points[j].y() - p.y(), points[j].z() - p.z()}};
     const std::size_t before = dt.number_of_vertices();
@@ -136,6 +139,13 @@ inline bool compute_local_ring(const std::vector<Meshless_kernel::Point_3>& poin
     out.ring_coordinates.push_back({{v->point().x(), v->point().y()}});
   }
   return true;
+}
+
+inline bool compute_local_ring(const std::vector<Meshless_kernel::Point_3>& points,
+                               std::size_t center, const std::vector<std::size_t>& neighbors,
+                               Meshless_local_ring& out) {
+  return compute_local_ring(points, center, neighbors.data(), neighbors.data() + neighbors.size(),
+                            out);
 }
 
 /// Barycentric coordinates of the origin with respect to the triangle (a, b, c).
