@@ -441,11 +441,14 @@ def robustness_study(exe, work, results, quick):
 
 # --- 4. performance ------------------------------------------------------------------------------
 
+CT_DELAUNAY = ("delaunay_seconds", "gradients_global_curvature_seconds")
+CT_DDT = CT_DELAUNAY + ("ddt_energy_seconds",)
 OUR_METHODS = (  # (label, construction stages, query key)
-    ("ours CT on Delaunay", ("delaunay_seconds", "gradients_global_curvature_seconds"),
-     "ct_delaunay"),
-    ("ours CT on energy DDT", ("delaunay_seconds", "gradients_global_curvature_seconds",
-                               "ddt_energy_seconds"), "ct_ddt"),
+    ("ours CT on Delaunay, walk", CT_DELAUNAY, "ct_delaunay"),
+    ("ours CT on Delaunay, grid locator", CT_DELAUNAY + ("locator_seconds",), "ct_delaunay_jump"),
+    ("ours CT on Delaunay, batch", CT_DELAUNAY, "ct_delaunay_batch"),
+    ("ours CT on energy DDT, walk", CT_DDT, "ct_ddt"),
+    ("ours CT on energy DDT, batch", CT_DDT, "ct_ddt_batch"),
     ("ours linear on Delaunay", ("delaunay_seconds",), "linear_delaunay"),
     ("CGAL Sibson C1", ("delaunay_seconds", "sibson_gradient_fitting_seconds"), "sibson"),
 )
@@ -482,7 +485,8 @@ def performance_study(exe, work, results, quick):
                              "construct_seconds": sum(r[s] for s in stages),
                              "queries_per_second_random": r[f"{key}_random_queries_per_second"],
                              "queries_per_second_sorted": r[f"{key}_sorted_queries_per_second"],
-                             "note": f"swaps {r['ddt_energy_swaps']}" if key == "ct_ddt" else ""})
+                             "note": f"swaps {r['ddt_energy_swaps']}"
+                             if key.startswith("ct_ddt") else ""})
         print(f"performance: ours at {n} done", file=sys.stderr)
     for peer in performance_peers.PEERS:
         for p in performance_peers.time_peer_sizes(peer, sizes, m=m, repeats=repeats_at,
@@ -506,7 +510,10 @@ def performance_study(exe, work, results, quick):
         f"construction took over {PEER_BUDGET_S} s is not run at the next size. Ratios are "
         "against "
         "SciPy's CloughTocher2DInterpolator at the same n (construction: its time / ours; "
-        "queries: ours / its); the growth exponent p fits time ~ n^p against the previous n.",
+        "queries: ours / its); the growth exponent p fits time ~ n^p against the previous n. "
+        "Our queries: 'walk' starts each point location at the previous query's face; 'grid "
+        "locator' jumps with a Grid_point_locator_2 (its construction is counted), then walks; "
+        "'batch' is one values() call on the whole set (Hilbert sort included, all cores).",
         ["method", "nodes", "construct_seconds", "construction growth exponent",
          "construction speed-up vs scipy-ct",
          "queries_per_second_random", "random query speed-up vs scipy-ct",

@@ -5,17 +5,23 @@
 // the thin-plate energy flips from Delaunay, and CGAL's Sibson gradient fitting. Queries: the
 // spline on Delaunay and on the DDT, the piecewise linear interpolant, and Sibson's C1
 // interpolant, each on the driver's random and spatially sorted query sets, every walk starting
-// at the previous query's face.
+// at the previous query's face; the spline also with a Grid_point_locator_2 (jump, then walk) and
+// as a batch (values(): Hilbert sort of the queries inside, all cores).
 #include "study_common.h"
 #include "study_sibson.h"
 
 #include <CGAL/Clough_tocher_interpolant_2.h>
+#include <CGAL/Data_dependent_triangulation/Grid_point_locator_2.h>
 #include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_2.h>
 #include <CGAL/estimate_vertex_gradients.h>
 #include <CGAL/optimize_triangulation_2.h>
 
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <memory>
+#include <optional>
+#include <tuple>
 
 namespace ddt_study {
 namespace {
@@ -52,6 +58,22 @@ void time_queries(const std::string& name, const std::vector<Point>& queries, st
     volatile double sink = sum; // the values are used: the loop cannot be optimized away
     (void)sink;
   });
+  r.add(name + "_queries_per_second", double(queries.size()) / t)
+      .add(name + "_answered", answered);
+}
+
+/// Queries per second of one batch evaluation of the whole set.
+template <class Spline>
+void time_batch(const std::string& name, const std::vector<Point>& queries, std::size_t repeats,
+                const Spline& spline, ddt::Json_object& r) {
+  std::vector<std::optional<double>> values;
+  const double t = best_of(repeats, [&]() {
+    values.clear();
+    spline.template values<CGAL::Parallel_if_available_tag>(queries, std::back_inserter(values));
+  });
+  std::size_t answered = 0;
+  for (const std::optional<double>& v : values)
+    answered += bool(v);
   r.add(name + "_queries_per_second", double(queries.size()) / t)
       .add(name + "_answered", answered);
 }
@@ -108,6 +130,12 @@ int run_performance(const std::vector<std::string>& args) {
   typedef DDT::Clough_tocher_interpolant_2<Triangulation, decltype(values), decltype(gradients)>
       Spline;
   const Spline on_delaunay(dt, values, gradients), on_ddt(ddt, values, gradients);
+  typedef DDT::Grid_point_locator_2<Triangulation> Locator;
+  std::unique_ptr<Locator> delaunay_locator, ddt_locator;
+  r.add("locator_seconds", best_of(repeats, [&]() {
+          delaunay_locator = std::make_unique<Locator>(dt);
+        }));
+  ddt_locator = std::make_unique<Locator>(ddt);
   for (const auto& [set, queries] : {std::pair<const char*, const std::vector<Point>*>{
                                          "random", &random},
                                      {"sorted", &sorted}}) {
@@ -122,6 +150,18 @@ int run_performance(const std::vector<std::string>& args) {
                      return v ? *v : nan;
                    },
                    r);
+    }
+    for (const auto& [name, spline, locator] :
+         {std::tuple<const char*, const Spline*, const Locator*>{"ct_delaunay", &on_delaunay,
+                                                                 delaunay_locator.get()},
+          {"ct_ddt", &on_ddt, ddt_locator.get()}}) {
+      time_queries(name + std::string("_jump") + suffix, *queries, repeats,
+                   [&, spline = spline, locator = locator](const Point& q) {
+                     const std::optional<double> v = spline->value(q, *locator);
+                     return v ? *v : nan;
+                   },
+                   r);
+      time_batch(name + std::string("_batch") + suffix, *queries, repeats, *spline, r);
     }
     Triangulation::Face_handle hint;
     time_queries("linear_delaunay" + suffix, *queries, repeats,

@@ -5,13 +5,16 @@
 #define CGAL_CLOUGH_TOCHER_INTERPOLANT_2_H
 
 #include <CGAL/Clough_tocher_spline_traits_2.h>
+#include <CGAL/Data_dependent_triangulation/Grid_point_locator_2.h>
 #include <CGAL/Data_dependent_triangulation/internal/Filtered_thin_plate_energy.h>
 #include <CGAL/Data_dependent_triangulation/internal/Sample_triangles.h>
+#include <CGAL/Data_dependent_triangulation/internal/Spatially_sorted_evaluation.h>
 #include <CGAL/Data_dependent_triangulation/parameters.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_2.h>
 #include <CGAL/property_map.h>
+#include <CGAL/tags.h>
 
 #include <array>
 #include <cstddef>
@@ -31,10 +34,23 @@ gradients: the macro-element of `Clough_tocher_spline_traits_2` on every finite 
 neighbouring elements share vertex data and their cross-boundary derivatives are linear, the
 surface is C1 on the convex hull.
 
-Queries are located with the triangulation's own (exact) point location; passing the face of the
-previous query as a hint makes spatially coherent queries walk only a few faces. Nothing is cached:
-the interpolant reads the triangulation and the property maps at each query, so it stays valid
-after the values, gradients or the triangulation change (but not while they change).
+Queries are located with the triangulation's own (exact) point location, in one of three ways:
+- `jet(q, hint)`: a walk from `hint`, the face of the previous query, which is short when queries
+  come in spatially coherent order (and O(sqrt n) faces for unrelated queries);
+- `jet(q, locator)`: a jump to a nearby vertex with a `Grid_point_locator_2`, then a short walk:
+  O(1) expected per query in any order;
+- `jets(queries, out)` and `values(queries, out)`: a whole batch, sorted along a Hilbert curve
+  and walked from neighbour to neighbour, the results in input order; with `CGAL::Parallel_tag`
+  (oneTBB) on all cores.
+
+The result never depends on which way was taken, nor on the hint: a query on an edge or a vertex
+is evaluated on a canonical face (the same whatever the walk), and the nearest boundary point of an
+outside query is chosen canonically among equidistant ones. Batch, single, sequential and parallel
+results are therefore identical, bit for bit.
+
+Nothing is cached: the interpolant reads the triangulation and the property maps at each query,
+so it stays valid after the values, gradients or the triangulation change (but not while they
+change). Queries are const and may run concurrently.
 
 Outside the convex hull, the rule is the `Extrapolation` given at construction: by default no
 value (`std::nullopt`); with `Extrapolation::linear_from_nearest_boundary_point`, the linear Taylor
@@ -112,18 +128,10 @@ public:
   /// \return `std::nullopt` outside the convex hull under `Extrapolation::none`, or when the
   ///         triangulation's dimension is below 2; with linear extrapolation the Hessian is zero.
   std::optional<Jet> jet(const Point& q, Face_handle& hint) const {
-    if (tr_.dimension() < 2) return std::nullopt;
-    typename Triangulation::Locate_type lt;
-    int li;
-    Face_handle f = tr_.locate(q, lt, li, hint);
-    if (lt == Triangulation::OUTSIDE_CONVEX_HULL) {
-      if (extrapolation_ == Extrapolation::none) return std::nullopt;
-      return extrapolate(q, f, hint);
-    }
-    f = finite_face_at(f, lt, li);
-    hint = f;
-    return traits_.compute_jet_object()(point(f, 0), point(f, 1), point(f, 2), coefficients(f),
-                                        to_point_2(q));
+    std::optional<Jet> outside;
+    if (!locate_in_hull(q, hint, outside)) return outside;
+    return traits_.compute_jet_object()(point(hint, 0), point(hint, 1), point(hint, 2),
+                                        coefficients(hint), to_point_2(q));
   }
 
   /// Same as `jet(q, hint)`, the walk starting anywhere.
@@ -132,15 +140,62 @@ public:
     return jet(q, hint);
   }
 
-  /// The value at `q`, see `jet(q, hint)`.
+  /// Same as `jet(q, hint)`, the walk starting from `locator.start_face(q)`: O(1) expected time
+  /// per query in any order.
+  /// \pre `locator` was built on this interpolant's triangulation, and is still valid.
+  std::optional<Jet> jet(const Point& q, const Grid_point_locator_2<Triangulation>& locator) const {
+    CGAL_precondition(&locator.triangulation() == &tr_);
+    Face_handle hint = locator.start_face(q);
+    return jet(q, hint);
+  }
+
+  /// `jet(q)` for every point of `queries`, in their order, written to `out` as
+  /// `std::optional<Jet>`. The queries are evaluated in Hilbert order, each walk starting at the
+  /// previous query's face; the results are those of `jet(q)`, bit for bit.
+  /// 	param ConcurrencyTag `CGAL::Sequential_tag` (default), or `CGAL::Parallel_tag` to use all
+  ///         cores with oneTBB (`CGAL_LINKED_WITH_TBB`), or `CGAL::Parallel_if_available_tag`
+  /// 	param PointRange a range of `Point`
+  /// 	param OutputIterator an output iterator accepting `std::optional<Jet>`
+  template <class ConcurrencyTag = Sequential_tag, class PointRange, class OutputIterator>
+  OutputIterator jets(const PointRange& queries, OutputIterator out) const {
+    const std::vector<Point> points(std::begin(queries), std::end(queries));
+    const std::vector<std::optional<Jet>> results =
+        internal::evaluate_in_spatial_order<ConcurrencyTag, std::optional<Jet>, Face_handle>(
+            points, [this](const Point& q, Face_handle& hint) { return jet(q, hint); });
+    return std::copy(results.begin(), results.end(), out);
+  }
+
+  /// The values of `jets(queries, out)`, written to `out` as `std::optional<FT>`.
+  template <class ConcurrencyTag = Sequential_tag, class PointRange, class OutputIterator>
+  OutputIterator values(const PointRange& queries, OutputIterator out) const {
+    const std::vector<Point> points(std::begin(queries), std::end(queries));
+    const std::vector<std::optional<FT>> results =
+        internal::evaluate_in_spatial_order<ConcurrencyTag, std::optional<FT>, Face_handle>(
+            points, [this](const Point& q, Face_handle& hint) { return value(q, hint); });
+    return std::copy(results.begin(), results.end(), out);
+  }
+
+  /// The value at `q`, see `jet(q, hint)` (whose value it is, bit for bit; cheaper: no
+  /// derivatives inside the hull).
   std::optional<FT> value(const Point& q, Face_handle& hint) const {
-    std::optional<Jet> j = jet(q, hint);
-    if (!j) return std::nullopt;
-    return j->value;
+    std::optional<Jet> outside;
+    if (!locate_in_hull(q, hint, outside)) {
+      if (!outside) return std::nullopt;
+      return outside->value;
+    }
+    return traits_.compute_value_object()(point(hint, 0), point(hint, 1), point(hint, 2),
+                                          coefficients(hint), to_point_2(q));
   }
   /// Same as `value(q, hint)`, the walk starting anywhere.
   std::optional<FT> value(const Point& q) const {
     Face_handle hint;
+    return value(q, hint);
+  }
+  /// The value at `q`, see `jet(q, locator)`.
+  std::optional<FT> value(const Point& q,
+                          const Grid_point_locator_2<Triangulation>& locator) const {
+    CGAL_precondition(&locator.triangulation() == &tr_);
+    Face_handle hint = locator.start_face(q);
     return value(q, hint);
   }
 
@@ -150,10 +205,12 @@ public:
   /// each face is evaluated with intervals, and the faces whose enclosure is too wide again with
   /// exact rationals (needles, large offsets, nearly cancelling data). Linear in the number of
   /// faces when the intervals suffice (the common case).
-  FT thin_plate_energy() const {
+  /// \tparam ConcurrencyTag `CGAL::Parallel_tag` evaluates the faces of the certified sum on all
+  ///         cores (oneTBB); the result is the sequential one, bit for bit.
+  template <class ConcurrencyTag = Sequential_tag> FT thin_plate_energy() const {
     if constexpr (std::is_same<FT, double>::value &&
                   std::is_same<Traits, Clough_tocher_spline_traits_2<Kernel>>::value) {
-      return certified_thin_plate_energy();
+      return certified_thin_plate_energy<ConcurrencyTag>();
     } else {
       FT total(0);
       for (Face_handle f : tr_.finite_face_handles())
@@ -198,7 +255,7 @@ public:
   }
 
 private:
-  double certified_thin_plate_energy() const {
+  template <class ConcurrencyTag> double certified_thin_plate_energy() const {
     typedef internal::Filtered_thin_plate_energy<Kernel, Clough_tocher_spline_traits_2> Filter;
     const std::vector<Face_handle> faces(tr_.finite_face_handles().begin(),
                                          tr_.finite_face_handles().end());
@@ -214,23 +271,60 @@ private:
     auto exact = [&](std::size_t i) {
       return evaluate([](const auto&... data) { return Filter::exact(data...); }, i);
     };
-    return internal::certified_energy_sum(faces.size(), approximate, exact);
+    return internal::certified_energy_sum<ConcurrencyTag>(faces.size(), approximate, exact);
   }
 
   static Point_2 to_point_2(const typename Kernel::Point_2& p) { return p; }
   static Point_2 to_point_2(const typename Kernel::Point_3& p) { return Point_2(p.x(), p.y()); }
   Point_2 point(Face_handle f, int i) const { return to_point_2(f->vertex(i)->point()); }
 
-  // A query on a hull edge or vertex may be located in an infinite face: take a finite one.
-  Face_handle finite_face_at(Face_handle f, typename Triangulation::Locate_type lt, int li) const {
-    if (!tr_.is_infinite(f)) return f;
-    if (lt == Triangulation::EDGE) return f->neighbor(li);
-    typename Triangulation::Face_circulator fc = tr_.incident_faces(f->vertex(li)), done = fc;
+  // Walks from `hint` to q. Inside the hull: true, `hint` is the face to evaluate on. Outside (or
+  // dimension below 2): false, `outside` holds the extrapolated jet if the rule gives one.
+  bool locate_in_hull(const Point& q, Face_handle& hint, std::optional<Jet>& outside) const {
+    if (tr_.dimension() < 2) return false;
+    typename Triangulation::Locate_type lt;
+    int li;
+    const Face_handle f = tr_.locate(q, lt, li, hint);
+    if (lt == Triangulation::OUTSIDE_CONVEX_HULL) {
+      if (extrapolation_ != Extrapolation::none) outside = extrapolate(q, f, hint);
+      return false;
+    }
+    hint = canonical_face(f, lt, li);
+    return true;
+  }
+
+  static bool less_xy(const Point_2& p, const Point_2& q) {
+    return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
+  }
+
+  // The face a located query is evaluated on, the same whatever face the walk ended in: the
+  // element is C1 across edges, but its value there is computed differently on the two sides, and
+  // the Hessian jumps. Inside a face: that face. On an edge: the finite side, or of two finite
+  // sides the one whose opposite vertex is smaller in (x, y). On a vertex: of the finite incident
+  // faces, the one whose next vertex counter-clockwise is smallest in (x, y).
+  Face_handle canonical_face(Face_handle f, typename Triangulation::Locate_type lt, int li) const {
+    if (lt == Triangulation::FACE) return f;
+    if (lt == Triangulation::EDGE) {
+      const Face_handle g = f->neighbor(li);
+      if (tr_.is_infinite(f)) return g;
+      if (tr_.is_infinite(g)) return f;
+      const Point_2 opposite_f = point(f, li), opposite_g = point(g, tr_.mirror_index(f, li));
+      return less_xy(opposite_g, opposite_f) ? g : f;
+    }
+    const Vertex_handle v = f->vertex(li);
+    Face_handle best;
+    Point_2 best_next;
+    typename Triangulation::Face_circulator fc = tr_.incident_faces(v), done = fc;
     do {
-      if (!tr_.is_infinite(fc)) return fc;
+      if (tr_.is_infinite(fc)) continue;
+      const Point_2 next = point(fc, tr_.ccw(fc->index(v)));
+      if (best == Face_handle() || less_xy(next, best_next)) {
+        best = fc;
+        best_next = next;
+      }
     } while (++fc != done);
-    CGAL_assertion(false);
-    return f;
+    CGAL_assertion(best != Face_handle());
+    return best;
   }
 
   // The nearest boundary point lies on a hull edge visible from q; the visible edges form one
@@ -240,7 +334,7 @@ private:
     typename Kernel::Orientation_2 orientation;
     Face_handle best_face;
     Vertex_handle best_vertex; // set when the nearest boundary point is a hull vertex
-    Point_2 best_point;
+    Point_2 best_point, best_start;
     FT best_distance(0);
     auto visit = [&](Face_handle infinite_face) {
       const int i = infinite_face->index(tr_.infinite_vertex());
@@ -251,9 +345,13 @@ private:
       if (orientation(a, b, q2) == LEFT_TURN) return false;
       const typename Kernel::Segment_2 edge(a, b);
       const FT d = typename Kernel::Compute_squared_distance_2()(q2, edge);
-      if (best_face == Face_handle() || d < best_distance) {
+      // equidistant edges: the one that starts at the smaller point in (x, y), whichever the walk
+      // met first (each hull vertex starts one hull edge)
+      if (best_face == Face_handle() || d < best_distance ||
+          (d == best_distance && less_xy(a, best_start))) {
         best_face = f;
         best_distance = d;
+        best_start = a;
         best_vertex = Vertex_handle();
         // closest point of the segment: clamp the projection parameter
         const Vector_2 ab = b - a;

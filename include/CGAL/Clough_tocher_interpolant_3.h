@@ -17,6 +17,7 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
+#include <CGAL/tags.h>
 
 #include <array>
 #include <cstddef>
@@ -192,10 +193,12 @@ public:
   /// relative error of 1e-9 and never negative (intervals per face, then exact rationals for the
   /// energy x area and the squared area of the faces whose enclosure is too wide, and a certified
   /// square root). Otherwise the area of a spatial triangle goes through `CGAL::approximate_sqrt`.
-  FT thin_plate_energy() const {
+  /// \tparam ConcurrencyTag `CGAL::Parallel_tag` evaluates the faces of the certified sum on all
+  ///         cores (oneTBB); the result is the sequential one, bit for bit.
+  template <class ConcurrencyTag = Sequential_tag> FT thin_plate_energy() const {
     if constexpr (std::is_same<FT, double>::value &&
                   std::is_same<Traits, Clough_tocher_spline_traits_3<Kernel>>::value) {
-      return certified_thin_plate_energy();
+      return certified_thin_plate_energy<ConcurrencyTag>();
     } else {
       FT total(0);
       for (face_descriptor f : faces(mesh_)) {
@@ -259,7 +262,7 @@ public:
   }
 
 private:
-  double certified_thin_plate_energy() const {
+  template <class ConcurrencyTag> double certified_thin_plate_energy() const {
     typedef internal::Filtered_thin_plate_energy<Kernel, Clough_tocher_spline_traits_3> Filter;
     const std::vector<face_descriptor> face_list(faces(mesh_).first, faces(mesh_).second);
     auto evaluate = [&](auto stage, std::size_t i) {
@@ -274,7 +277,7 @@ private:
     auto exact = [&](std::size_t i) {
       return evaluate([](const auto&... data) { return Filter::exact(data...); }, i);
     };
-    return internal::certified_energy_sum(face_list.size(), approximate, exact);
+    return internal::certified_energy_sum<ConcurrencyTag>(face_list.size(), approximate, exact);
   }
 
   typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap> Primitive;

@@ -26,6 +26,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <numeric>
 #include <tuple>
@@ -626,15 +627,23 @@ bool values_scale_exactly(const std::vector<double>& values, int exponent) {
                         "data span too many orders of magnitude");
 }
 
-/// What every mode provides to the common output stage. `evaluate(q, s, d2)` writes the value(s)
-/// at q to s and the squared distance from q to the triangulation to d2; false if q is outside.
+/// The spline at a batch of queries (input units): `evaluate(queries, s, outcomes)` writes the
+/// value(s) at query i to s[i * columns...] and its outcome to outcomes[i].
+struct Query_outcome {
+  bool inside = false;         // false: outside the triangulation, no value
+  double squared_distance = 0; // from the query to the triangulation (data on a surface)
+};
+typedef std::function<void(const std::vector<Point_3>&, double*, std::vector<Query_outcome>&)>
+    Batch_evaluation;
+
+/// What every mode provides to the common output stage.
 struct Fitted {
   std::string triangulation, gradients;
   std::optional<DDT::Gradient_estimation_status> gradient_status; // none for given gradients
   std::vector<Triangle> triangles; // row indices, in the orientation used
   std::vector<std::string> value_columns;
   std::function<double()> energy;
-  std::function<bool(const Point_3&, double*, double&)> evaluate;
+  Batch_evaluation evaluate;
   std::function<void(Mesh&, std::size_t)> sample;
 };
 
@@ -679,6 +688,9 @@ double grid_coordinate(double low, double high, std::size_t i, std::size_t n) {
                     : low + (high - low) * static_cast<double>(i) / static_cast<double>(n - 1);
 }
 
+/// Grid points evaluated in one batch (whole rows).
+constexpr std::size_t grid_band_points = std::size_t(1) << 20;
+
 Json_object evaluate_grid(const Fit_options& o, const Sites& sites, const Fitted& fitted,
                           std::size_t& outside, Timings& timings) {
   const CGAL::Bbox_3 box = CGAL::bbox_3(sites.points.begin(), sites.points.end());
@@ -692,23 +704,30 @@ Json_object evaluate_grid(const Fit_options& o, const Sites& sites, const Fitted
     return scaling.coordinate_to_input(grid_coordinate(box.ymin(), box.ymax(), j, n));
   };
   Csv_writer out(o.grid_out, {"x", "y", "s"});
-  std::vector<double> row(n);
   std::size_t grid_outside = 0;
-  for (std::size_t j = 0; j < n; ++j) {
-    const double y = grid_y(j);
+  // bands of whole rows, about a million points each: batch evaluation in bounded memory
+  const std::size_t band = std::max<std::size_t>(1, grid_band_points / n);
+  std::vector<Point_3> queries;
+  std::vector<double> values;
+  std::vector<Query_outcome> outcomes;
+  for (std::size_t j0 = 0; j0 < n; j0 += band) {
+    const std::size_t j1 = std::min(n, j0 + band);
+    queries.clear();
+    for (std::size_t j = j0; j < j1; ++j)
+      for (std::size_t i = 0; i < n; ++i)
+        queries.emplace_back(grid_x(i), grid_y(j), 0);
+    values.assign(queries.size(), 0);
+    outcomes.assign(queries.size(), Query_outcome());
     const Stopwatch watch;
-    // serpentine order: each query starts next to the previous one, so point location walks little
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t i = j % 2 == 0 ? k : n - 1 - k;
-      double squared_distance;
-      if (!fitted.evaluate(Point_3(grid_x(i), y, 0), &row[i], squared_distance)) {
-        row[i] = std::numeric_limits<double>::quiet_NaN();
+    fitted.evaluate(queries, values.data(), outcomes);
+    timings.evaluation += watch.seconds();
+    for (std::size_t k = 0; k < queries.size(); ++k) {
+      if (!outcomes[k].inside) {
+        values[k] = std::numeric_limits<double>::quiet_NaN();
         ++grid_outside;
       }
+      out.write_row({queries[k].x(), queries[k].y(), values[k]});
     }
-    timings.evaluation += watch.seconds();
-    for (std::size_t i = 0; i < n; ++i)
-      out.write_row({grid_x(i), y, row[i]});
   }
   out.close();
   outside += grid_outside;
@@ -743,19 +762,20 @@ Json_object evaluate_queries(const Fit_options& o, const Sites& sites, const Fit
 
   const std::size_t m = fitted.value_columns.size();
   std::vector<double> values(queries.size() * m);
+  std::vector<Query_outcome> outcomes(queries.size());
+  const Stopwatch watch;
+  fitted.evaluate(queries, values.data(), outcomes);
+  timings.evaluation += watch.seconds();
   std::size_t query_outside = 0;
   double max_squared_distance = 0;
-  const Stopwatch watch;
   for (std::size_t q = 0; q < queries.size(); ++q) {
-    double squared_distance = 0;
-    if (!fitted.evaluate(queries[q], &values[q * m], squared_distance)) {
+    if (!outcomes[q].inside) {
       std::fill_n(&values[q * m], m, std::numeric_limits<double>::quiet_NaN());
       ++query_outside;
     } else {
-      max_squared_distance = std::max(max_squared_distance, squared_distance);
+      max_squared_distance = std::max(max_squared_distance, outcomes[q].squared_distance);
     }
   }
-  timings.evaluation += watch.seconds();
 
   std::vector<std::string> header = columns;
   header.insert(header.end(), fitted.value_columns.begin(), fitted.value_columns.end());
@@ -965,15 +985,18 @@ DDT::Gradient_estimation_status estimate_planar_gradients(Gradient_mode mode,
   const Planar_row_map<double> values{&sites.values};
   const Row_gradient_map out{&gradients};
   DDT::Gradient_estimation_status status = DDT::Gradient_estimation_status::ok;
+  // on all cores (--threads): the estimators' results do not depend on the threads
   switch (mode) {
   case Gradient_mode::local:
-    status = DDT::estimate_gradients_local_fit(tr, values, out);
+    status = DDT::estimate_gradients_local_fit<CGAL::Parallel_if_available_tag>(tr, values, out);
     break;
   case Gradient_mode::global_energy:
-    status = DDT::estimate_gradients_global_energy(tr, values, out);
+    status =
+        DDT::estimate_gradients_global_energy<CGAL::Parallel_if_available_tag>(tr, values, out);
     break;
   case Gradient_mode::global_curvature:
-    status = DDT::estimate_gradients_minimum_curvature(tr, values, out);
+    status =
+        DDT::estimate_gradients_minimum_curvature<CGAL::Parallel_if_available_tag>(tr, values, out);
     break;
   case Gradient_mode::given:
   case Gradient_mode::tangent_plane:
@@ -1058,7 +1081,7 @@ DDT::Gradient_estimation_status tangent_plane_gradients(const Mesh& mesh, const 
                                                         std::vector<Vector_3>& gradients) {
   gradients.assign(sites.points.size(), Vector_3(0, 0, 0));
   const DDT::Gradient_estimation_status status = finite_or_zero(
-      DDT::estimate_gradients_tangent_plane(
+      DDT::estimate_gradients_tangent_plane<CGAL::Parallel_if_available_tag>(
           mesh, Mesh_row_map<double>{&sites.values},
           boost::make_iterator_property_map(gradients.begin(), get(CGAL::vertex_index, mesh))),
       gradients);
@@ -1070,7 +1093,7 @@ double planar_energy(const Planar_triangulation& tr, const Sites& sites,
                      const std::vector<Vector_2>& gradients) {
   return input_energy(sites, Planar_interpolant(tr, Planar_row_map<double>{&sites.values},
                                                 Planar_row_map<Vector_2>{&gradients})
-                                 .thin_plate_energy());
+                                 .thin_plate_energy<CGAL::Parallel_if_available_tag>());
 }
 
 double scalar_mesh_energy(const Mesh& mesh, const Sites& sites,
@@ -1078,7 +1101,7 @@ double scalar_mesh_energy(const Mesh& mesh, const Sites& sites,
   return input_energy(
       sites, DDT::Clough_tocher_interpolant_3<Mesh, Mesh_row_map<double>, Mesh_row_map<Vector_3>>(
                  mesh, Mesh_row_map<double>{&sites.values}, Mesh_row_map<Vector_3>{&gradients})
-                 .thin_plate_energy());
+                 .thin_plate_energy<CGAL::Parallel_if_available_tag>());
 }
 
 std::vector<std::array<double, 3>> coordinates_of(const std::vector<Point_3>& points) {
@@ -1115,24 +1138,34 @@ void fit_mesh(const Fit_options& o, const Sites& sites, const Mesh& mesh,
   fitted.triangles = triangles_of(mesh);
   fitted.value_columns = sites.mode == Mode::parametric ? std::vector<std::string>{"sx", "sy", "sz"}
                                                         : std::vector<std::string>{"s"};
-  fitted.energy = [&] { return input_energy(sites, interpolant.thin_plate_energy()); };
-  fitted.evaluate = [&](const Point_3& q, double* s, double& squared_distance) {
+  fitted.energy = [&] {
+    return input_energy(sites,
+                        interpolant.template thin_plate_energy<CGAL::Parallel_if_available_tag>());
+  };
+  auto evaluate_one = [&](const Point_3& q, double* s, Query_outcome& outcome) {
     const std::optional<Point_3> scaled = scaled_query(sites, q);
     if (!scaled)
       throw Input_error(o.query, 0,
                         "query " + format_point(q, sites.mode) +
                             " is too far from the sites for double precision");
     const typename Interpolant::Location location = interpolant.locate(*scaled);
-    squared_distance = std::ldexp(CGAL::to_double(location.squared_distance),
-                                  2 * sites.scaling.coordinate_exponent);
+    outcome.squared_distance = std::ldexp(CGAL::to_double(location.squared_distance),
+                                          2 * sites.scaling.coordinate_exponent);
     // planar data: a query off the triangulation (its closest point is elsewhere) is outside;
     // decided in scaled units, where the distance cannot have underflowed to zero
-    if (sites.mode == Mode::planar && location.squared_distance != 0)
-      return false;
+    outcome.inside = !(sites.mode == Mode::planar && location.squared_distance != 0);
+    if (!outcome.inside)
+      return;
     store(interpolant.value(location.face, location.point), s);
     for (std::size_t k = 0; k < fitted.value_columns.size(); ++k)
       s[k] = input_value(sites, s[k], q);
-    return true;
+  };
+  // one query at a time: the closest-point search builds its tree on first use (not concurrent)
+  fitted.evaluate = [&](const std::vector<Point_3>& queries, double* s,
+                        std::vector<Query_outcome>& outcomes) {
+    const std::size_t m = fitted.value_columns.size();
+    for (std::size_t i = 0; i < queries.size(); ++i)
+      evaluate_one(queries[i], s + i * m, outcomes[i]);
   };
   fitted.sample = [&](Mesh& out, std::size_t k) {
     interpolant.sample(out, k);
@@ -1168,7 +1201,7 @@ double parametric_mesh_energy(const Mesh& mesh,
   return input_energy(
       Sites(), DDT::Clough_tocher_interpolant_3<Mesh, Mesh_row_map<Value>, Mesh_row_map<Gradient>>(
                    mesh, Mesh_row_map<Value>{&coordinates}, Mesh_row_map<Gradient>{&projectors})
-                   .thin_plate_energy());
+                   .thin_plate_energy<CGAL::Parallel_if_available_tag>());
 }
 
 void fit_planar(const Fit_options& o, const Sites& sites, const Planar_triangulation& tr,
@@ -1178,28 +1211,40 @@ void fit_planar(const Fit_options& o, const Sites& sites, const Planar_triangula
   const Planar_interpolant interpolant(tr, Planar_row_map<double>{&sites.values},
                                        Planar_row_map<Vector_2>{&gradients},
                                        DDT::parameters::extrapolation(o.extrapolation));
-  Planar_triangulation::Face_handle hint;
   Fitted fitted;
   fitted.triangulation = triangulation;
   fitted.gradients = gradient_mode_name(o.gradients);
   fitted.gradient_status = status;
   fitted.triangles = triangles_of(tr);
   fitted.value_columns = {"s"};
-  fitted.energy = [&] { return input_energy(sites, interpolant.thin_plate_energy()); };
-  fitted.evaluate = [&](const Point_3& q, double* s, double& squared_distance) {
-    squared_distance = 0;
-    const std::optional<Point_3> scaled = scaled_query(sites, q);
-    if (!scaled) { // far outside the convex hull
-      if (o.extrapolation == DDT::Extrapolation::none)
-        return false;
-      throw Input_error(o.query, 0,
-                        "query " + format_point(q, sites.mode) +
-                            " is too far from the sites to extrapolate in double precision");
+  fitted.energy = [&] {
+    return input_energy(sites, interpolant.thin_plate_energy<CGAL::Parallel_if_available_tag>());
+  };
+  // in Hilbert order on all cores (--threads); the results do not depend on the order
+  fitted.evaluate = [&](const std::vector<Point_3>& queries, double* s,
+                        std::vector<Query_outcome>& outcomes) {
+    std::vector<Point_2> scaled;
+    std::vector<std::size_t> rows; // the query of each scaled point
+    for (std::size_t i = 0; i < queries.size(); ++i) {
+      const std::optional<Point_3> q = scaled_query(sites, queries[i]);
+      if (q) {
+        scaled.emplace_back(q->x(), q->y());
+        rows.push_back(i);
+      } else if (o.extrapolation != DDT::Extrapolation::none) { // far outside the convex hull
+        throw Input_error(o.query, 0,
+                          "query " + format_point(queries[i], sites.mode) +
+                              " is too far from the sites to extrapolate in double precision");
+      }
     }
-    const std::optional<double> value = interpolant.value(Point_2(scaled->x(), scaled->y()), hint);
-    if (value)
-      *s = input_value(sites, *value, q);
-    return bool(value);
+    std::vector<std::optional<double>> values;
+    values.reserve(scaled.size());
+    interpolant.values<CGAL::Parallel_if_available_tag>(scaled, std::back_inserter(values));
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      Query_outcome& outcome = outcomes[rows[k]];
+      outcome.inside = bool(values[k]);
+      if (values[k])
+        s[rows[k]] = input_value(sites, *values[k], queries[rows[k]]);
+    }
   };
   fitted.sample = [&](Mesh& mesh, std::size_t k) {
     interpolant.sample(mesh, k);

@@ -4,6 +4,7 @@
 #include "errors.h"
 #include "fit.h"
 #include "reconstruct.h"
+#include "threads.h"
 
 #include <exception>
 #include <iostream>
@@ -30,7 +31,8 @@ const char* const usage =
     "            from a point cloud of a disk-like surface: a triangulation of the samples,\n"
     "            a regular remesh and a smooth B-spline (or Clough-Tocher) surface\n"
     "\n"
-    "Run 'ddt <command> --help' for the options of a command.\n"
+    "Run 'ddt <command> --help' for the options of a command. Every command also takes\n"
+    "  --threads N  the number of threads of the parallel stages (default: all cores)\n"
     "Exit status: 0 on success, 2 on bad usage or input, 1 on an internal error.\n";
 
 } // namespace
@@ -47,7 +49,8 @@ int main(int argc, char** argv) {
       std::cout << usage;
       return 0;
     }
-    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    std::vector<std::string> rest(args.begin() + 1, args.end());
+    const ddt::Thread_limit threads(rest);
     if (command == "fit" || command == "optimize")
       return ddt::fit_command(command, rest);
     if (command == "reconstruct")

@@ -11,6 +11,7 @@
 #define CGAL_DATA_DEPENDENT_TRIANGULATION_INTERNAL_FILTERED_THIN_PLATE_ENERGY_H
 
 #include <CGAL/Data_dependent_triangulation/internal/Compare_swap_energy_impl.h>
+#include <CGAL/Data_dependent_triangulation/internal/Concurrency.h>
 #include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Uncertain.h>
@@ -122,18 +123,31 @@ inline bool is_tight(const Interval_nt_advanced& total) {
   return total.sup() - total.inf() <= thin_plate_energy_relative_tolerance * total.inf();
 }
 
+/// bounds[indices[k]] = enclose(indices[k]) for k in [begin, end), on all cores with
+/// Parallel_tag: each element is computed alone (the interval stages set their own rounding
+/// mode), so the result does not depend on the threads.
+template <class ConcurrencyTag, class Enclose>
+void enclose_elements(const Enclose& enclose, const std::vector<std::size_t>* indices,
+                      std::size_t begin, std::size_t end,
+                      std::vector<Interval_nt_advanced>& bounds) {
+  for_each_index<ConcurrencyTag>(begin, end, [&](std::size_t k) {
+    const std::size_t i = indices ? (*indices)[k] : k;
+    bounds[i] = enclose(i);
+  });
+}
+
 /// The sum over `n` elements of non-negative energies to `thin_plate_energy_relative_tolerance`:
 /// `approximate(i)` and `exact(i)` enclose the energy of element i, the second tightly. The
 /// exact stage runs on the widest elements first, in batches of doubling size, until the
 /// enclosure of the sum is tight (at most twice the elements needed, O(n log n) bookkeeping).
+/// The elements are evaluated on all cores with `Parallel_tag`; the sums are sequential, so the
+/// result is the same bit for bit.
 /// \return the midpoint of the final enclosure (which contains the exact sum); `+inf` if the
 ///         sum exceeds the largest double.
-template <class Approximate, class Exact>
+template <class ConcurrencyTag = Sequential_tag, class Approximate, class Exact>
 double certified_energy_sum(std::size_t n, const Approximate& approximate, const Exact& exact) {
-  std::vector<Interval_nt_advanced> bounds;
-  bounds.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
-    bounds.push_back(approximate(i));
+  std::vector<Interval_nt_advanced> bounds(n);
+  enclose_elements<ConcurrencyTag>(approximate, nullptr, 0, n, bounds);
   Interval_nt_advanced total = interval_sum(bounds);
   if (!is_tight(total)) {
     std::vector<std::size_t> order(n);
@@ -144,8 +158,8 @@ double certified_energy_sum(std::size_t n, const Approximate& approximate, const
     std::size_t done = 0;
     for (std::size_t batch = 1; done < n && !is_tight(total); batch *= 2) {
       const std::size_t end = std::min(n, done + batch);
-      for (; done < end; ++done)
-        bounds[order[done]] = exact(order[done]);
+      enclose_elements<ConcurrencyTag>(exact, &order, done, end, bounds);
+      done = end;
       total = interval_sum(bounds);
     }
   }
