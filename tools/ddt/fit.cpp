@@ -539,14 +539,19 @@ Sites read_sites(const Fit_options& o) {
                     jf = csv.index_of("f"), jx = csv.index_of("fx"), jy = csv.index_of("fy"),
                     jz = csv.index_of("fz");
   const std::size_t none = csv.columns().size();
+  // planar data on the Delaunay triangulation whose gradients are estimated never read given
+  // ones: keep no zeros (24 bytes a site); the mesh paths (--triangles) start from this vector
+  const bool keep_gradients =
+      sites.mode != Mode::parametric &&
+      (sites.mode != Mode::planar || o.gradients == Gradient_mode::given || !o.triangles.empty());
   std::vector<double> row;
   while (csv.next_row(row)) {
     auto at = [&](std::size_t i) { return i == none ? 0.0 : row[i]; };
     sites.points.emplace_back(at(ix), at(iy), at(iz));
-    if (sites.mode != Mode::parametric) {
+    if (sites.mode != Mode::parametric)
       sites.values.push_back(at(jf));
+    if (keep_gradients)
       sites.gradients.emplace_back(at(jx), at(jy), at(jz));
-    }
     sites.origin.lines.push_back(csv.line_number());
   }
   if (sites.points.size() < 3)
@@ -918,6 +923,8 @@ void scale_sites(Sites& sites) {
   const int v = sites.mode == Mode::parametric || values_scale_exactly(sites.values, -c) ? c : 0;
   for (std::size_t i = 0; i < sites.values.size(); ++i) {
     sites.values[i] = *exactly_scaled(sites.values[i], -v);
+    if (sites.gradients.empty()) // estimated later, from the scaled data
+      continue;
     double g[3];
     for (int k = 0; k < 3; ++k) {
       const std::optional<double> scaled = exactly_scaled(sites.gradients[i][k], c - v);

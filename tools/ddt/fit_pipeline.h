@@ -149,7 +149,7 @@ struct Sites {
   std::size_t header_line = 0;
   std::vector<Point_3> points;
   std::vector<double> values;      // empty in parametric mode
-  std::vector<Vector_3> gradients; // empty in parametric mode
+  std::vector<Vector_3> gradients; // empty in parametric mode and for estimated planar gradients
   Scaling scaling;                 // identity unless scale_sites() changed the data
 };
 

@@ -210,7 +210,9 @@ estimate_gradients_local_fit(const Triangulation& tr, const ValueMap& values, Gr
       get_parameter(np, internal_np::neighbour_search_t()), Neighbour_search::kd_tree);
   const std::size_t lmax_absolute = 40; // QSHEP2's LMAX
 
-  const internal::Indexed_vertices<Triangulation> data(tr, values);
+  // the kd-tree search needs no lookup from vertex handles to numbers; the edge search does
+  const internal::Indexed_vertices<Triangulation> data(tr, values,
+                                                       search == Neighbour_search::delaunay_edges);
   const std::size_t n = data.size();
   if (n < 3) {
     for (auto v : data.vertices)

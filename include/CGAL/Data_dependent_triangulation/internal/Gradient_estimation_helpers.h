@@ -27,8 +27,7 @@ namespace CGAL {
 namespace Data_dependent_triangulation {
 namespace internal {
 
-template <class Point>
-std::array<double, 2> planar_coordinates(const Point& p) {
+template <class Point> std::array<double, 2> planar_coordinates(const Point& p) {
   // Point_2, or Point_3 of a triangulation with projection traits: (x, y) as the interpolants.
   return {{CGAL::to_double(p.x()), CGAL::to_double(p.y())}};
 }
@@ -37,8 +36,7 @@ std::array<double, 2> planar_coordinates(const Point& p) {
 /// hashed, never ordered, so the numbering (and every result) stays the iteration order. A
 /// `std::map` cost a cache miss per tree level, a large part of the estimators' time at 10^6
 /// vertices.
-template <class Handle>
-class Vertex_index_map {
+template <class Handle> class Vertex_index_map {
   std::vector<std::pair<const void*, std::size_t>> slots_;
   std::size_t mask_ = 0;
 
@@ -75,22 +73,24 @@ public:
 
 /// The finite vertices of a planar triangulation numbered in iteration order, with their
 /// coordinates and values in double.
-template <class Triangulation>
-struct Indexed_vertices {
+template <class Triangulation> struct Indexed_vertices {
   typedef typename Triangulation::Vertex_handle Vertex_handle;
   std::vector<Vertex_handle> vertices;
-  Vertex_index_map<Vertex_handle> index; // lookup only; the order comes from `vertices`
+  // lookup only (the order comes from `vertices`); empty unless asked for: at two slots a vertex
+  // or more it is the largest piece of this structure
+  Vertex_index_map<Vertex_handle> index;
   std::vector<std::array<double, 2>> points;
   std::vector<double> values;
 
   template <class ValueMap>
-  Indexed_vertices(const Triangulation& tr, const ValueMap& value_map)
-      : index(tr.number_of_vertices()) {
+  Indexed_vertices(const Triangulation& tr, const ValueMap& value_map, bool with_index = true)
+      : index(with_index ? tr.number_of_vertices() : 0) {
     vertices.reserve(tr.number_of_vertices());
     points.reserve(tr.number_of_vertices());
     values.reserve(tr.number_of_vertices());
     for (Vertex_handle v : tr.finite_vertex_handles()) {
-      index.emplace(v, vertices.size());
+      if (with_index)
+        index.emplace(v, vertices.size());
       vertices.push_back(v);
       points.push_back(planar_coordinates(v->point()));
       values.push_back(CGAL::to_double(get(value_map, v)));
