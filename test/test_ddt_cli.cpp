@@ -378,6 +378,17 @@ TEST_F(DdtCli, LocalGradientsReproduceTheQuadratic) {
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(report(path("r_given.json")).get<std::string>("gradient_status"), "null");
 
+  // the same triangles given with --triangles (the mesh path, which keeps a gradient a site for
+  // the estimates): the same spline, so the same energy, also for ddt optimize
+  for (const char* command : {"fit", "optimize"}) {
+    run = ddt({command, "--input", path("xyf.csv"), "--gradients", "local", "--triangles",
+               path("dt.txt"), "--report", path("r_mesh.json")});
+    ASSERT_EQ(run.status, 0) << command << ": " << run.err;
+    const auto mesh = report(path("r_mesh.json"));
+    expect_relative(mesh.get<double>(std::string(command) == "fit" ? "energy" : "energy_before"),
+                    r.get<double>("energy"), 1e-12);
+  }
+
   // a given triangulation: local fits use nearest neighbours, not the triangles
   run =
       ddt({"fit", "--input", path("xyf.csv"), "--triangles", path("dt.txt"), "--gradients", "local",
