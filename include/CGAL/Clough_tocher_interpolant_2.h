@@ -50,7 +50,8 @@ results are therefore identical, bit for bit.
 
 Nothing is cached: the interpolant reads the triangulation and the property maps at each query,
 so it stays valid after the values, gradients or the triangulation change (but not while they
-change). Queries are const and may run concurrently.
+change). Queries are const and may run concurrently, provided the property maps can be read
+from several threads (vector-backed or function maps can; this is what `Parallel_tag` assumes).
 
 Outside the convex hull, the rule is the `Extrapolation` given at construction: by default no
 value (`std::nullopt`); with `Extrapolation::linear_from_nearest_boundary_point`, the linear Taylor
