@@ -2,10 +2,11 @@
 // square with Franke's F1, each against CGAL's Delaunay_triangulation_2 range construction of the
 // same points and against its own previous path, all timed in the same iteration:
 //
-// - local_fit:          legacy (the code before issue 12: kd-tree per vertex, std::map vertex
-//                       numbering, copied below), kd_tree (today's default), delaunay_edges
-//                       (neighbourhoods along the Delaunay triangulation's edges), and both with
-//                       CGAL::Parallel_tag on 2 threads (tbb::global_control);
+// - local_fit:          legacy (the code before issue 12: kd-tree per vertex,
+//                       test/legacy_local_fit.h, with the std::map vertex numbering copied below),
+//                       kd_tree (today's default), delaunay_edges (neighbourhoods along the
+//                       Delaunay triangulation's edges), and both with CGAL::Parallel_tag on 2
+//                       threads (tbb::global_control);
 // - minimum_curvature:  legacy (copied below), today's sequential, Parallel_tag on 2 threads;
 // - global_energy:      legacy (copied below), today's sequential, Parallel_tag on 2 threads
 //                       (10^5 only: the sparse factorisation takes minutes at 10^6);
@@ -24,6 +25,8 @@
 //        --benchmark_report_aggregates_only=true   (medians are reported per counter)
 
 #include <benchmark/benchmark.h>
+
+#include "../test/legacy_local_fit.h"
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -116,16 +119,14 @@ const Sites& sites(std::size_t n) {
   return it->second;
 }
 
-template <class F>
-double milliseconds(const F& f) {
+template <class F> double milliseconds(const F& f) {
   const auto start = std::chrono::steady_clock::now();
   f();
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
 }
 
-template <class F>
-double on_two_threads(const F& f) {
+template <class F> double on_two_threads(const F& f) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
   return milliseconds(f);
 }
@@ -134,14 +135,12 @@ double on_two_threads(const F& f) {
 // The code before issue 12 (copied from the headers as they were), the "old path" measured here.
 namespace legacy {
 
-template <class Triangulation>
-struct Indexed_vertices {
+template <class Triangulation> struct Indexed_vertices {
   std::vector<Vertex_handle> vertices;
   std::map<Vertex_handle, std::size_t> index;
   std::vector<std::array<double, 2>> points;
   std::vector<double> values;
-  template <class ValueMap>
-  Indexed_vertices(const Triangulation& tr, const ValueMap& value_map) {
+  template <class ValueMap> Indexed_vertices(const Triangulation& tr, const ValueMap& value_map) {
     for (Vertex_handle v : tr.finite_vertex_handles()) {
       index.emplace(v, vertices.size());
       vertices.push_back(v);
@@ -153,51 +152,7 @@ struct Indexed_vertices {
 };
 
 void local_fit(const Delaunay& tr, const Value_map& values, Gradient_map gradients) {
-  const Indexed_vertices<Delaunay> data(tr, values);
-  const std::size_t n = data.size(), lmax = std::min<std::size_t>(40, n - 1);
-  const std::size_t nq = std::min<std::size_t>(13, lmax);
-  typedef CGAL::Simple_cartesian<double> DK;
-  typedef DK::Point_2 DPoint;
-  std::vector<DPoint> points;
-  for (const auto& p : data.points)
-    points.emplace_back(p[0], p[1]);
-  typedef CGAL::Pointer_property_map<DPoint>::type Point_map;
-  const Point_map point_map = CGAL::make_property_map(points);
-  typedef CGAL::Search_traits_adapter<std::size_t, Point_map, CGAL::Search_traits_2<DK>> Traits;
-  typedef CGAL::Orthogonal_k_neighbor_search<
-      Traits, CGAL::Distance_adapter<std::size_t, Point_map,
-                                     CGAL::Euclidean_distance<CGAL::Search_traits_2<DK>>>>
-      Search;
-  std::vector<std::size_t> ids(n);
-  for (std::size_t i = 0; i < n; ++i)
-    ids[i] = i;
-  Search::Tree tree(ids.begin(), ids.end(), Search::Splitter(), Traits(point_map));
-  tree.build();
-  Search::Distance distance(point_map);
-  std::vector<std::pair<double, std::size_t>> found;
-  std::vector<DDT::internal::Fit_neighbour> neighbours;
-  for (std::size_t k = 0; k < n; ++k) {
-    found.clear();
-    Search search(tree, points[k], unsigned(lmax + 1), 0, true, distance);
-    for (const auto& hit : search)
-      if (hit.first != k) {
-        const double dx = data.points[hit.first][0] - data.points[k][0];
-        const double dy = data.points[hit.first][1] - data.points[k][1];
-        found.emplace_back(dx * dx + dy * dy, hit.first);
-      }
-    std::sort(found.begin(), found.end());
-    if (found.size() > lmax)
-      found.resize(lmax);
-    neighbours.clear();
-    for (const auto& hit : found) {
-      const std::size_t j = hit.second;
-      const double dx = data.points[j][0] - data.points[k][0];
-      const double dy = data.points[j][1] - data.points[k][1];
-      neighbours.push_back({dx, dy, data.values[j] - data.values[k], dx * dx + dy * dy});
-    }
-    const auto fit = DDT::internal::renka_quadratic_fit(neighbours, nq);
-    put(gradients, data.vertices[k], K::Vector_2(fit.gx, fit.gy));
-  }
+  ddt_legacy::local_fit<Indexed_vertices<Delaunay>>(tr, values, gradients);
 }
 
 void minimum_curvature(const Delaunay& tr, const Value_map& values, Gradient_map gradients) {

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "legacy_local_fit.h"
 #include "test_random.h"
 
 #include <CGAL/Delaunay_triangulation_2.h>
@@ -27,6 +28,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -41,8 +43,7 @@ typedef CGAL::Triangulation_2<K, Tds> Plain_triangulation; // incremental, not D
 using DDT::Gradient_estimation_status;
 
 /// Vertex data stored by the vertex's info (its input row).
-template <class Triangulation>
-struct Value_map {
+template <class Triangulation> struct Value_map {
   const std::vector<double>* values;
   typedef typename Triangulation::Vertex_handle key_type;
   typedef double value_type;
@@ -50,8 +51,7 @@ struct Value_map {
   typedef boost::readable_property_map_tag category;
   friend double get(const Value_map& m, key_type v) { return (*m.values)[v->info()]; }
 };
-template <class Triangulation>
-struct Gradient_map {
+template <class Triangulation> struct Gradient_map {
   std::vector<K::Vector_2>* gradients;
   typedef typename Triangulation::Vertex_handle key_type;
   typedef K::Vector_2 value_type;
@@ -114,14 +114,11 @@ std::vector<Sites> all_site_kinds() {
           clustered_sites()};
 }
 
-template <class Triangulation>
-Triangulation triangulate(const Sites& s);
-template <>
-Delaunay triangulate<Delaunay>(const Sites& s) {
+template <class Triangulation> Triangulation triangulate(const Sites& s);
+template <> Delaunay triangulate<Delaunay>(const Sites& s) {
   return Delaunay(s.points.begin(), s.points.end()); // spatially sorted insertion
 }
-template <>
-Plain_triangulation triangulate<Plain_triangulation>(const Sites& s) {
+template <> Plain_triangulation triangulate<Plain_triangulation>(const Sites& s) {
   Plain_triangulation t; // input order, no edge flips: not Delaunay
   for (const auto& p : s.points)
     t.insert(p.first)->info() = p.second;
@@ -129,8 +126,7 @@ Plain_triangulation triangulate<Plain_triangulation>(const Sites& s) {
 }
 
 /// Sequential or parallel, with named parameters: gradients by input row, and the status.
-template <class Triangulation>
-struct Estimate {
+template <class Triangulation> struct Estimate {
   std::vector<K::Vector_2> gradients;
   Gradient_estimation_status status;
 };
@@ -155,65 +151,12 @@ void expect_identical(const Estimate<Triangulation>& a, const Estimate<Triangula
   EXPECT_EQ(different, 0u);
 }
 
-// The local fit as it was before issue 12 (kd-tree per vertex), verbatim but for the container
-// of the vertex numbering: the reference the fast paths must reproduce bit for bit.
-template <class Triangulation, class ValueMap, class GradientMap>
-Gradient_estimation_status legacy_local_fit(const Triangulation& tr, const ValueMap& values,
-                                            GradientMap gradients) {
-  const std::size_t requested = 13, lmax_absolute = 40;
-  const DDT::internal::Indexed_vertices<Triangulation> data(tr, values);
-  const std::size_t n = data.size();
-  const std::size_t lmax = std::min(lmax_absolute, n - 1);
-  const std::size_t nq = std::min(std::max<std::size_t>(requested, 5), lmax);
-  typedef CGAL::Simple_cartesian<double> DK;
-  typedef DK::Point_2 DPoint;
-  std::vector<DPoint> points;
-  for (const auto& p : data.points)
-    points.emplace_back(p[0], p[1]);
-  typedef CGAL::Pointer_property_map<DPoint>::type Point_map;
-  const Point_map point_map = CGAL::make_property_map(points);
-  typedef CGAL::Search_traits_adapter<std::size_t, Point_map, CGAL::Search_traits_2<DK>> Traits;
-  typedef CGAL::Orthogonal_k_neighbor_search<
-      Traits, CGAL::Distance_adapter<std::size_t, Point_map,
-                                     CGAL::Euclidean_distance<CGAL::Search_traits_2<DK>>>>
-      Search;
-  std::vector<std::size_t> ids(n);
-  for (std::size_t i = 0; i < n; ++i)
-    ids[i] = i;
-  typename Search::Tree tree(ids.begin(), ids.end(), typename Search::Splitter(),
-                             Traits(point_map));
-  tree.build();
-  typename Search::Distance distance(point_map);
-  Gradient_estimation_status status = Gradient_estimation_status::ok;
-  std::vector<std::pair<double, std::size_t>> found;
-  std::vector<DDT::internal::Fit_neighbour> neighbours;
-  for (std::size_t k = 0; k < n; ++k) {
-    found.clear();
-    Search search(tree, points[k], unsigned(lmax + 1), 0, true, distance);
-    for (const auto& hit : search)
-      if (hit.first != k) {
-        const double dx = data.points[hit.first][0] - data.points[k][0];
-        const double dy = data.points[hit.first][1] - data.points[k][1];
-        found.emplace_back(dx * dx + dy * dy, hit.first);
-      }
-    std::sort(found.begin(), found.end());
-    if (found.size() > lmax)
-      found.resize(lmax);
-    neighbours.clear();
-    for (const auto& hit : found) {
-      const std::size_t j = hit.second;
-      const double dx = data.points[j][0] - data.points[k][0];
-      const double dy = data.points[j][1] - data.points[k][1];
-      neighbours.push_back({dx, dy, data.values[j] - data.values[k], dx * dx + dy * dy});
-    }
-    const auto fit = DDT::internal::renka_quadratic_fit(neighbours, nq);
-    status = DDT::internal::worse(status, fit.status);
-    DDT::internal::put_gradient_2(gradients, data.vertices[k], fit.gx, fit.gy);
-  }
-  return status;
-}
-
-const auto legacy = [](const auto& tr, auto v, auto g) { return legacy_local_fit(tr, v, g); };
+// The local fit as it was before issue 12 (legacy_local_fit.h), with today's vertex numbering:
+// the reference the fast paths must reproduce bit for bit.
+const auto legacy = [](const auto& tr, auto v, auto g) {
+  return ddt_legacy::local_fit<DDT::internal::Indexed_vertices<std::decay_t<decltype(tr)>>>(tr, v,
+                                                                                            g);
+};
 const auto delaunay_edges = [](const auto& tr, auto v, auto g) {
   return DDT::estimate_gradients_local_fit(
       tr, v, g, DDT::parameters::neighbour_search(DDT::Neighbour_search::delaunay_edges));
@@ -306,8 +249,7 @@ TEST(GradientNeighbourhoods, NumberOfNeighboursAndSmallInputs) {
 
 #ifdef CGAL_LINKED_WITH_TBB
 
-template <class Triangulation>
-void check_planar_estimators_in_parallel(const Sites& s) {
+template <class Triangulation> void check_planar_estimators_in_parallel(const Sites& s) {
   const Triangulation tr = triangulate<Triangulation>(s);
   expect_identical(estimate(tr, s, delaunay_edges),
                    estimate(tr, s, [](const auto& t, auto v, auto g) {
