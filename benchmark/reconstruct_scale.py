@@ -34,7 +34,7 @@ STAGES = ["read", "meshless parameterization", "triangulation", "edge swaps",
 
 
 def run_measured(command):
-    """Wall seconds and peak resident memory (MB) of a child process."""
+    """Wall seconds and peak resident memory (MiB) of a child process."""
     start = time.monotonic()
     child = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     _, status, usage = os.wait4(child.pid, 0)
@@ -52,6 +52,36 @@ def delaunay_binary(scratch):
     subprocess.run(["g++", "-O3", "-DNDEBUG", "-std=c++17", "-frounding-math", source,
                     "-lgmp", "-lmpfr", "-o", binary], check=True)
     return binary
+
+
+def machine_name():
+    return "%s, %d cores, %s" % (platform.processor() or platform.machine(), os.cpu_count(),
+                                 platform.platform())
+
+
+def run_note(repeats):
+    """How the numbers of a scale table were taken."""
+    return ("Medians of %d runs (wall clock; peak resident memory from getrusage); the stage times "
+            "are those of the median run. Run %s on %s (a shared machine: other jobs may run at "
+            "the same time, so absolute times are noisy; compare the ratios)."
+            % (repeats, datetime.date.today().isoformat(), machine_name()))
+
+
+def write_scale_results(out, name, title, notes, header, rows):
+    """Writes out/name.csv and out/name.md (a table under the title and notes); returns the path
+    without extension."""
+    os.makedirs(out, exist_ok=True)
+    base = os.path.join(out, name)
+    with open(base + ".csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+    with open(base + ".md", "w") as f:
+        f.write("# " + title + "\n\n" + notes + "\n\n| " + " | ".join(header) + " |\n|"
+                + "---|" * len(header) + "\n")
+        for row in rows:
+            f.write("| " + " | ".join(reconstruct_study.fmt(x) for x in row) + " |\n")
+    return base
 
 
 def main():
@@ -95,28 +125,15 @@ def main():
                         + [report["seconds"].get(x) for x in STAGES]
                         + [report["rms_distance"], report["max_distance"]])
     header = ["samples", "program", "Delaunay (s)", "time (s)", "time / Delaunay",
-              "peak memory (MB)", "bytes per sample"] + ["%s (s)" % x for x in STAGES] \
+              "peak memory (MiB)", "bytes per sample"] + ["%s (s)" % x for x in STAGES] \
         + ["rms distance", "max distance"]
-    machine = "%s, %d cores, %s" % (platform.processor() or platform.machine(), os.cpu_count(),
-                                    platform.platform())
     notes = ("Wavy height field of reconstruct_study.py, uniform random samples, `ddt reconstruct` "
              "defaults. Baseline: CGAL's Delaunay_triangulation_2 range construction of the same "
              "number of uniform random points, run in turn with the tool in the same run. "
-             "Medians of %d runs (wall clock; peak resident memory from getrusage); the stage "
-             "times are those of the median run. Run %s on %s (a shared machine: other jobs ran "
-             "at the same time, so absolute times are noisy; compare the ratios)."
-             % (args.repeats, datetime.date.today().isoformat(), machine))
-    os.makedirs(args.out, exist_ok=True)
-    base = os.path.join(args.out, "reconstruct_scale")
-    with open(base + ".csv", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(header)
-        w.writerows(rows)
-    with open(base + ".md", "w") as f:
-        f.write("# `ddt reconstruct` at scale against CGAL's Delaunay construction\n\n" + notes +
-                "\n\n| " + " | ".join(header) + " |\n|" + "---|" * len(header) + "\n")
-        for row in rows:
-            f.write("| " + " | ".join(reconstruct_study.fmt(x) for x in row) + " |\n")
+             + run_note(args.repeats))
+    base = write_scale_results(args.out, "reconstruct_scale",
+                               "`ddt reconstruct` at scale against CGAL's Delaunay construction",
+                               notes, header, rows)
     print(open(base + ".md").read())
     return 0
 

@@ -38,14 +38,8 @@ typedef Mesh::Vertex_index Vertex_index;
 double f(const Point_3& p) { return p.x() * p.y() * p.z(); }
 
 // Where this source file lives: the bundled data are found next to it.
-std::string source_directory() {
-  const std::string file = __FILE__;
-  const std::size_t slash = file.find_last_of("/\\");
-  return slash == std::string::npos ? "." : file.substr(0, slash);
-}
-
 int main(int argc, char* argv[]) {
-  const std::string input = argc > 1 ? argv[1] : source_directory() + "/data/sphere.off";
+  const std::string input = argc > 1 ? argv[1] : std::string(DDT_EXAMPLE_DATA_DIR) + "/sphere.off";
   std::string output = argc > 2 ? argv[2] : "clough_tocher_interpolant_3.off";
   Mesh mesh;
   if (!CGAL::IO::read_polygon_mesh(input, mesh) || mesh.is_empty()) {

@@ -760,6 +760,14 @@ TEST_F(DdtCli, DelaunayCriterionKeepsDelaunayAndRestoresItFromTheOptimum) {
   EXPECT_EQ(back.get<std::string>("initial_triangulation"), "given");
   EXPECT_GT(back.get<int>("swaps"), 0);
   EXPECT_EQ(canonical(read_triangles(path("back.txt"))), delaunay);
+  // The energy criterion's energy_after comes from the certified decreases of its swaps (no
+  // second pass); the Delaunay criterion's is computed again. Both agree with a full pass on the
+  // same triangles (energy_before of the next run).
+  EXPECT_TRUE(report(path("ddt.json"))
+                  .get_child("rounds")
+                  .front()
+                  .second.get<bool>("energy_after_from_decreases"));
+  EXPECT_FALSE(back.get_child("rounds").front().second.get<bool>("energy_after_from_decreases"));
   expect_relative(back.get<double>("energy_before"),
                   report(path("ddt.json")).get<double>("energy_after"), 1e-9);
   expect_relative(back.get<double>("energy_after"), report(path("fit.json")).get<double>("energy"),

@@ -17,9 +17,11 @@
 
 #include "test_random.h"
 
+#include <CGAL/Clough_tocher_interpolant_2.h>
 #include <CGAL/Clough_tocher_spline_traits_2.h>
 #include <CGAL/Clough_tocher_spline_traits_3.h>
 #include <CGAL/Data_dependent_triangulation/Compare_swap_energy.h>
+#include <CGAL/Data_dependent_triangulation/Delaunay_criterion_2.h>
 #include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_2.h>
 #include <CGAL/Data_dependent_triangulation/internal/Clough_tocher_energy_numerator.h>
 #include <CGAL/Data_dependent_triangulation/internal/Swap_energy_double_stage.h>
@@ -33,12 +35,16 @@
 
 #include <boost/property_map/function_property_map.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace swap_filter_test {
@@ -629,6 +635,184 @@ TEST(SwapFilter, CertifiedDecreaseOfAnOptimizationContainsTheExactDecrease) {
   ASSERT_TRUE(stats.certified_cost_after(b.first, b.second, lo, hi));
   EXPECT_LE(Q(lo), after);
   EXPECT_GE(Q(hi), after);
+}
+
+// -------------------------------------------------------------------------------------------------
+// optimize_triangulation_2 with Parallel_tag: the first evaluation of every edge on all cores must
+// give the sequential run bit for bit (triangles, statistics, the criterion's counters).
+
+typedef std::vector<std::array<std::size_t, 3>> Triangle_set;
+Triangle_set triangles_of(const Triangulation& t) {
+  Triangle_set r;
+  for (auto face = t.finite_faces_begin(); face != t.finite_faces_end(); ++face) {
+    std::array<std::size_t, 3> v = {
+        {face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info()}};
+    std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());
+    r.push_back(v);
+  }
+  std::sort(r.begin(), r.end());
+  return r;
+}
+
+bool same_bits(double x, double y) { return std::memcmp(&x, &y, sizeof(double)) == 0; }
+
+void expect_same_statistics(const DDT::Flip_statistics& x, const DDT::Flip_statistics& y) {
+  EXPECT_EQ(x.number_of_swaps, y.number_of_swaps);
+  EXPECT_EQ(x.number_of_evaluations, y.number_of_evaluations);
+  EXPECT_EQ(x.number_of_invalid_candidates, y.number_of_invalid_candidates);
+  EXPECT_EQ(x.number_of_exact_evaluations, y.number_of_exact_evaluations);
+  EXPECT_TRUE(same_bits(x.approximate_decrease, y.approximate_decrease));
+  EXPECT_TRUE(same_bits(x.certified_decrease_lower, y.certified_decrease_lower));
+  EXPECT_TRUE(same_bits(x.certified_decrease_upper, y.certified_decrease_upper));
+}
+
+// Sites: random (`grid` = false) or a square grid (cocircular in fours), with
+// quadratic data and exact gradients (exact energy ties, decided by the exact stage).
+struct Planar_data {
+  std::vector<std::pair<Epick::Point_2, std::size_t>> sites;
+  std::vector<double> f;
+  std::vector<std::array<double, 2>> g;
+};
+
+Planar_data planar_data(std::size_t n, bool grid, std::uint64_t seed) {
+  Rng rng(seed);
+  Planar_data d;
+  const std::size_t side = std::size_t(std::sqrt(double(n)));
+  for (std::size_t i = 0; i < n; ++i) {
+    double x, y;
+    if (grid) {
+      x = double(i % side) / 64;
+      y = double(i / side) / 64;
+      d.f.push_back(x * x - 2 * x * y + 3 * y * y);
+      d.g.push_back({{2 * x - 2 * y, -2 * x + 6 * y}});
+    } else {
+      x = rng.uniform(0, 1);
+      y = rng.uniform(0, 1);
+      d.f.push_back(franke(x, y));
+      const double h = 1e-3;
+      d.g.push_back({{(franke(x + h, y) - franke(x - h, y)) / (2 * h),
+                      (franke(x, y + h) - franke(x, y - h)) / (2 * h)}});
+    }
+    d.sites.emplace_back(Epick::Point_2(x, y), i);
+  }
+  return d;
+}
+
+template <class C> std::size_t criterion_comparisons(const C& c) {
+  return c.number_of_comparisons() * 1000003 + c.number_of_double_stage_decisions() * 1009 +
+         c.number_of_interval_stage_decisions() * 7 + c.number_of_exact_evaluations();
+}
+std::size_t criterion_comparisons(const DDT::Delaunay_criterion_2<Epick>&) { return 0; }
+
+template <class Tag, class MakeCriterion>
+std::pair<Triangle_set, DDT::Flip_statistics>
+optimized(const Planar_data& d, const MakeCriterion& make_criterion, std::size_t& comparisons) {
+  const Delaunay dt(d.sites.begin(), d.sites.end());
+  Triangulation t(dt);
+  auto criterion = make_criterion(d);
+  const DDT::Flip_statistics stats = DDT::optimize_triangulation_2<Tag>(t, criterion);
+  comparisons = criterion_comparisons(criterion);
+  return {triangles_of(t), stats};
+}
+
+auto make_energy_criterion = [](const Planar_data& d) {
+  typedef Triangulation::Vertex_handle Vh;
+  auto values = boost::make_function_property_map<Vh>([&d](Vh v) { return d.f[v->info()]; });
+  auto gradients = boost::make_function_property_map<Vh>(
+      [&d](Vh v) { return Epick::Vector_2(d.g[v->info()][0], d.g[v->info()][1]); });
+  return DDT::make_thin_plate_energy_criterion_2<Epick>(values, gradients);
+};
+
+TEST(SwapFilter, ParallelFirstPassIsTheSequentialRunBitForBit) {
+  // 30000 random sites have about 90000 edges: two blocks of the first pass.
+  for (const bool grid : {false, true}) {
+    SCOPED_TRACE(grid ? "grid" : "random");
+    const Planar_data d = planar_data(grid ? 2500 : 30000, grid, 17);
+    std::size_t sequential_counts = 0, parallel_counts = 0;
+    const auto sequential =
+        optimized<CGAL::Sequential_tag>(d, make_energy_criterion, sequential_counts);
+    const auto parallel =
+        optimized<CGAL::Parallel_if_available_tag>(d, make_energy_criterion, parallel_counts);
+    if (grid) // exact ties never swap
+      EXPECT_EQ(sequential.second.number_of_swaps, 0u);
+    else
+      EXPECT_GT(sequential.second.number_of_swaps, 3000u);
+    EXPECT_EQ(sequential.first, parallel.first) << (grid ? "grid" : "random");
+    expect_same_statistics(sequential.second, parallel.second);
+    EXPECT_EQ(sequential_counts, parallel_counts);
+    if (grid) // the ties reach the exact stage, in the copies of the criterion too
+      EXPECT_GT(sequential.second.number_of_exact_evaluations, 500u);
+  }
+  // The Delaunay criterion (stateless) from a non-Delaunay start: the parallel pass too.
+  const Planar_data d = planar_data(30000, false, 5);
+  std::size_t unused = 0;
+  const auto energy = optimized<CGAL::Sequential_tag>(d, make_energy_criterion, unused);
+  auto delaunay_from_energy = [&](auto tag) {
+    Triangulation t;
+    {
+      const Delaunay dt(d.sites.begin(), d.sites.end());
+      t = Triangulation(dt);
+    }
+    auto criterion = make_energy_criterion(d);
+    DDT::optimize_triangulation_2(t, criterion);
+    DDT::Delaunay_criterion_2<Epick> delaunay;
+    const DDT::Flip_statistics s = DDT::optimize_triangulation_2<decltype(tag)>(t, delaunay);
+    return std::make_pair(triangles_of(t), s);
+  };
+  SCOPED_TRACE("Delaunay criterion");
+  const auto back_sequential = delaunay_from_energy(CGAL::Sequential_tag());
+  const auto back_parallel = delaunay_from_energy(CGAL::Parallel_if_available_tag());
+  EXPECT_GT(back_sequential.second.number_of_swaps, 1000u);
+  EXPECT_EQ(back_sequential.first, back_parallel.first);
+  // Not approximate_decrease: in the sanitizer build two sequential Delaunay passes in one process
+  // were seen to take their swaps in different orders (a known, separate issue; the triangulation
+  // is unique and the counts agree), which changes that sum.
+  EXPECT_EQ(back_sequential.second.number_of_swaps, back_parallel.second.number_of_swaps);
+  EXPECT_EQ(back_sequential.second.number_of_evaluations,
+            back_parallel.second.number_of_evaluations);
+  EXPECT_EQ(back_sequential.second.number_of_invalid_candidates,
+            back_parallel.second.number_of_invalid_candidates);
+  const Delaunay dt(d.sites.begin(), d.sites.end());
+  EXPECT_EQ(back_sequential.first, triangles_of(Triangulation(dt)));
+  EXPECT_NE(energy.first, back_sequential.first);
+}
+
+// The interpolant's certified enclosure of the energy contains the exact energy (rational sum),
+// is as narrow as promised and has thin_plate_energy() as its midpoint; after an optimization,
+// the enclosure updated by the certified decrease contains the exact energy after.
+TEST(SwapFilter, EnergyEnclosureCertifiesTheEnergyBeforeAndAfter) {
+  const Planar_data d = planar_data(400, false, 23);
+  const Delaunay dt(d.sites.begin(), d.sites.end());
+  Triangulation t(dt);
+  typedef Triangulation::Vertex_handle Vh;
+  auto values = boost::make_function_property_map<Vh>([&d](Vh v) { return d.f[v->info()]; });
+  auto gradients = boost::make_function_property_map<Vh>(
+      [&d](Vh v) { return Epick::Vector_2(d.g[v->info()][0], d.g[v->info()][1]); });
+  auto enclosure = [&]() {
+    const DDT::Clough_tocher_interpolant_2<Triangulation, decltype(values), decltype(gradients)>
+        spline(t, values, gradients);
+    const CGAL::Interval_nt<> e = spline.thin_plate_energy_enclosure();
+    const double mid = spline.thin_plate_energy<CGAL::Parallel_if_available_tag>();
+    EXPECT_TRUE(same_bits(mid, e.inf() + (e.sup() - e.inf()) / 2));
+    EXPECT_LE(e.sup() - e.inf(), 1e-10 * e.inf());
+    return e;
+  };
+  const CGAL::Interval_nt<> before = enclosure();
+  const Q exact_before = exact_total_energy(t, d.f, d.g);
+  EXPECT_LE(Q(before.inf()), exact_before);
+  EXPECT_GE(Q(before.sup()), exact_before);
+  auto criterion = make_energy_criterion(d);
+  const DDT::Flip_statistics stats =
+      DDT::optimize_triangulation_2<CGAL::Parallel_if_available_tag>(t, criterion);
+  ASSERT_GT(stats.number_of_swaps, 20u);
+  double lo, hi;
+  ASSERT_TRUE(stats.certified_cost_after(before.inf(), before.sup(), lo, hi));
+  const Q exact_after = exact_total_energy(t, d.f, d.g);
+  EXPECT_LE(Q(lo), exact_after);
+  EXPECT_GE(Q(hi), exact_after);
+  const CGAL::Interval_nt<> after = enclosure();
+  EXPECT_LE(Q(after.inf()), exact_after);
+  EXPECT_GE(Q(after.sup()), exact_after);
 }
 
 } // namespace swap_filter_test

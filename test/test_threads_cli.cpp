@@ -68,7 +68,8 @@ protected:
   }
 
   void expect_same_outputs(const std::string& a, const std::string& b) {
-    for (const std::string& name : {"grid", "values", "triangles"}) {
+    const std::string names[] = {"grid", "values", "triangles"};
+    for (const std::string& name : names) {
       const std::string x =
           read_text(path(name + "_" + a + (name == "triangles" ? ".txt" : ".csv")));
       const std::string y =

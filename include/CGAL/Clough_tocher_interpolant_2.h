@@ -10,6 +10,7 @@
 #include <CGAL/Data_dependent_triangulation/internal/Sample_triangles.h>
 #include <CGAL/Data_dependent_triangulation/internal/Spatially_sorted_evaluation.h>
 #include <CGAL/Data_dependent_triangulation/parameters.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_2.h>
@@ -211,7 +212,7 @@ public:
   template <class ConcurrencyTag = Sequential_tag> FT thin_plate_energy() const {
     if constexpr (std::is_same<FT, double>::value &&
                   std::is_same<Traits, Clough_tocher_spline_traits_2<Kernel>>::value) {
-      return certified_thin_plate_energy<ConcurrencyTag>();
+      return internal::energy_midpoint(certified_thin_plate_energy<ConcurrencyTag>());
     } else {
       FT total(0);
       for (Face_handle f : tr_.finite_face_handles())
@@ -219,6 +220,20 @@ public:
                                                             coefficients(f));
       return total;
     }
+  }
+
+  /// A certified enclosure of the exact total thin-plate energy, of relative width at most 1e-10,
+  /// whose midpoint is `thin_plate_energy()` (its upper bound is `+inf` if the energy exceeds the
+  /// largest double): the start of an energy updated by certified decreases
+  /// (`Flip_statistics::certified_cost_after()`) instead of a new pass.
+  /// \pre `FT` is `double` and the traits are the default ones.
+  template <class ConcurrencyTag = Sequential_tag>
+  Interval_nt<> thin_plate_energy_enclosure() const {
+    static_assert(std::is_same<FT, double>::value &&
+                      std::is_same<Traits, Clough_tocher_spline_traits_2<Kernel>>::value,
+                  "thin_plate_energy_enclosure() needs FT = double and the default traits");
+    const Interval_nt_advanced e = certified_thin_plate_energy<ConcurrencyTag>();
+    return Interval_nt<>(e.inf(), e.sup());
   }
 
   /// Samples the spline into `mesh` as the height field (x, y, s(x, y)): every finite face is
@@ -256,7 +271,8 @@ public:
   }
 
 private:
-  template <class ConcurrencyTag> double certified_thin_plate_energy() const {
+  template <class ConcurrencyTag>
+  Interval_nt_advanced certified_thin_plate_energy() const {
     typedef internal::Filtered_thin_plate_energy<Kernel, Clough_tocher_spline_traits_2> Filter;
     const std::vector<Face_handle> faces(tr_.finite_face_handles().begin(),
                                          tr_.finite_face_handles().end());
@@ -272,7 +288,7 @@ private:
     auto exact = [&](std::size_t i) {
       return evaluate([](const auto&... data) { return Filter::exact(data...); }, i);
     };
-    return internal::certified_energy_sum<ConcurrencyTag>(faces.size(), approximate, exact);
+    return internal::certified_energy_enclosure<ConcurrencyTag>(faces.size(), approximate, exact);
   }
 
   static Point_2 to_point_2(const typename Kernel::Point_2& p) { return p; }

@@ -10,6 +10,7 @@
 #include <CGAL/Clough_tocher_spline_traits_3.h>
 #include <CGAL/Data_dependent_triangulation/internal/Filtered_thin_plate_energy.h>
 #include <CGAL/Data_dependent_triangulation/internal/Sample_triangles.h>
+#include <CGAL/Interval_nt.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Surface_mesh.h>
@@ -30,10 +31,8 @@ namespace CGAL {
 namespace Data_dependent_triangulation {
 
 namespace internal {
-template <class T>
-struct Is_std_array : std::false_type {};
-template <class T, std::size_t M>
-struct Is_std_array<std::array<T, M>> : std::true_type {};
+template <class T> struct Is_std_array : std::false_type {};
+template <class T, std::size_t M> struct Is_std_array<std::array<T, M>> : std::true_type {};
 } // namespace internal
 
 /*!
@@ -70,12 +69,12 @@ class Clough_tocher_interpolant_3 {
 public:
   /// \name Types
   /// @{
-  typedef typename Traits::Kernel Kernel;             ///< of `Traits`
-  typedef typename Traits::FT FT;                     ///< of `Traits`
-  typedef typename Traits::Point Point_3;             ///< of `Traits`
-  typedef typename Traits::Vector Vector_3;           ///< of `Traits`
-  typedef typename Traits::Jet Jet;                   ///< of `Traits`
-  typedef typename Traits::Energy_terms Energy_terms; ///< of `Traits`
+  typedef typename Traits::Kernel Kernel;                             ///< of `Traits`
+  typedef typename Traits::FT FT;                                     ///< of `Traits`
+  typedef typename Traits::Point Point_3;                             ///< of `Traits`
+  typedef typename Traits::Vector Vector_3;                           ///< of `Traits`
+  typedef typename Traits::Jet Jet;                                   ///< of `Traits`
+  typedef typename Traits::Energy_terms Energy_terms;                 ///< of `Traits`
   typedef typename Graph_traits::vertex_descriptor vertex_descriptor; ///< of `TriangleMesh`
   typedef typename Graph_traits::face_descriptor face_descriptor;     ///< of `TriangleMesh`
   /// `FT`, or `std::array<FT, M>` for vector-valued data
@@ -127,7 +126,8 @@ public:
   std::array<vertex_descriptor, 3> vertices(face_descriptor f) const {
     std::array<vertex_descriptor, 3> v;
     int i = 0;
-    for (vertex_descriptor w : vertices_around_face(halfedge(f, mesh_), mesh_)) v[i++] = w;
+    for (vertex_descriptor w : vertices_around_face(halfedge(f, mesh_), mesh_))
+      v[i++] = w;
     return v;
   }
 
@@ -171,8 +171,8 @@ public:
                   : tree_->closest_point_and_primitive(q);
     hint_ = found;
     has_hint_ = true;
-    return Location{found.second, found.first, typename Kernel::Compute_squared_distance_3()(
-                                                   q, found.first)};
+    return Location{found.second, found.first,
+                    typename Kernel::Compute_squared_distance_3()(q, found.first)};
   }
 
   /// The value at the closest point of the mesh to `q`.
@@ -198,7 +198,7 @@ public:
   template <class ConcurrencyTag = Sequential_tag> FT thin_plate_energy() const {
     if constexpr (std::is_same<FT, double>::value &&
                   std::is_same<Traits, Clough_tocher_spline_traits_3<Kernel>>::value) {
-      return certified_thin_plate_energy<ConcurrencyTag>();
+      return internal::energy_midpoint(certified_thin_plate_energy<ConcurrencyTag>());
     } else {
       FT total(0);
       for (face_descriptor f : faces(mesh_)) {
@@ -210,6 +210,20 @@ public:
     }
   }
 
+  /// A certified enclosure of the exact total thin-plate energy, of relative width at most 1e-10,
+  /// whose midpoint is `thin_plate_energy()` (its upper bound is `+inf` if the energy exceeds the
+  /// largest double): the start of an energy updated by certified decreases
+  /// (`Flip_statistics::certified_cost_after()`) instead of a new pass.
+  /// \pre `FT` is `double` and the traits are the default ones.
+  template <class ConcurrencyTag = Sequential_tag>
+  Interval_nt<> thin_plate_energy_enclosure() const {
+    static_assert(std::is_same<FT, double>::value &&
+                      std::is_same<Traits, Clough_tocher_spline_traits_3<Kernel>>::value,
+                  "thin_plate_energy_enclosure() needs FT = double and the default traits");
+    const Interval_nt_advanced e = certified_thin_plate_energy<ConcurrencyTag>();
+    return Interval_nt<>(e.inf(), e.sup());
+  }
+
   /// Samples every face on its barycentric lattice (`subdivisions`^2 triangles a face, shared
   /// lattice points on shared vertices and edges). Vector-valued data with three components: the
   /// vertices are the spline values (a parametric surface). Scalar data: the vertices are points
@@ -217,11 +231,11 @@ public:
   /// \param out output; vertices and faces are appended
   /// \param subdivisions n, giving n^2 triangles per face
   /// \pre `subdivisions >= 1`
-  template <class Point>
-  void sample(Surface_mesh<Point>& out, std::size_t subdivisions) const {
+  template <class Point> void sample(Surface_mesh<Point>& out, std::size_t subdivisions) const {
     CGAL_precondition(subdivisions >= 1);
     std::map<vertex_descriptor, std::size_t> index;
-    for (vertex_descriptor v : CGAL::vertices(mesh_)) index.emplace(v, index.size());
+    for (vertex_descriptor v : CGAL::vertices(mesh_))
+      index.emplace(v, index.size());
     std::vector<face_descriptor> face_list(faces(mesh_).first, faces(mesh_).second);
     std::vector<double> sampled_values;
     const std::size_t first_vertex = out.number_of_vertices();
@@ -235,8 +249,8 @@ public:
           const std::array<vertex_descriptor, 3> v = vertices(f);
           const FT n = FT(static_cast<double>(subdivisions));
           const Point_3 p0 = get(vpm_, v[0]), p1 = get(vpm_, v[1]), p2 = get(vpm_, v[2]);
-          const Point_3 q = p0 + ((p1 - p0) * FT(double(lattice[1])) +
-                                  (p2 - p0) * FT(double(lattice[2]))) / n;
+          const Point_3 q =
+              p0 + ((p1 - p0) * FT(double(lattice[1])) + (p2 - p0) * FT(double(lattice[2]))) / n;
           const Value s = traits_.compute_value_object()(p0, p1, p2, coefficients(f), q);
           if constexpr (internal::Is_std_array<Value>::value) {
             static_assert(std::tuple_size<Value>::value == 3,
@@ -251,9 +265,10 @@ public:
     if constexpr (!internal::Is_std_array<Value>::value) {
       // sample_triangles calls point_at exactly once per new vertex, in creation order.
       CGAL_assertion(out.number_of_vertices() == first_vertex + sampled_values.size());
-      auto value_map = out.template add_property_map<typename Surface_mesh<Point>::Vertex_index,
-                                                     double>("v:value", 0.)
-                           .first;
+      auto value_map =
+          out.template add_property_map<typename Surface_mesh<Point>::Vertex_index, double>(
+                 "v:value", 0.)
+              .first;
       for (std::size_t i = 0; i < sampled_values.size(); ++i)
         value_map[typename Surface_mesh<Point>::Vertex_index(
             static_cast<typename Surface_mesh<Point>::size_type>(first_vertex + i))] =
@@ -262,7 +277,7 @@ public:
   }
 
 private:
-  template <class ConcurrencyTag> double certified_thin_plate_energy() const {
+  template <class ConcurrencyTag> Interval_nt_advanced certified_thin_plate_energy() const {
     typedef internal::Filtered_thin_plate_energy<Kernel, Clough_tocher_spline_traits_3> Filter;
     const std::vector<face_descriptor> face_list(faces(mesh_).first, faces(mesh_).second);
     auto evaluate = [&](auto stage, std::size_t i) {
@@ -277,7 +292,8 @@ private:
     auto exact = [&](std::size_t i) {
       return evaluate([](const auto&... data) { return Filter::exact(data...); }, i);
     };
-    return internal::certified_energy_sum<ConcurrencyTag>(face_list.size(), approximate, exact);
+    return internal::certified_energy_enclosure<ConcurrencyTag>(face_list.size(), approximate,
+                                                                exact);
   }
 
   typedef CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap> Primitive;

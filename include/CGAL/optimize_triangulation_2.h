@@ -10,6 +10,7 @@
 #include <CGAL/Data_dependent_triangulation/parameters.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/tags.h>
 
 #include <type_traits>
 
@@ -52,6 +53,15 @@ data and the triangulation, not on memory addresses or on how the triangulation 
 Do not pass a `Delaunay_triangulation_2` (swaps would break its invariant; this is checked at
 compile time): copy it into a `Triangulation_2` first (`Triangulation_2<Gt, Tds> t(dt);`).
 
+Concurrency: with `CGAL::Parallel_tag` (oneTBB) the first evaluation of every edge, the bulk of the
+work, runs on all cores for criteria that declare `is_concurrently_evaluable` (the thin-plate
+energy criteria and `Delaunay_criterion_2`: each thread evaluates with its own copy of the
+criterion, whose counters are added back to `criterion`); the swaps stay sequential. The result, the
+statistics and the criterion's counters are those of the sequential run. Sweeps
+(`Flip_order::sweep`) and other criteria run sequentially.
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
+        `CGAL::Parallel_if_available_tag`
 \tparam Triangulation a `CGAL::Triangulation_2` or `CGAL::Constrained_triangulation_2` whose points
         are `Point_2`, or `Point_3` with `Projection_traits_xy_3` (the plane is x, y)
 \tparam SwapCriterion a model of `SwapCriterion` for
@@ -85,7 +95,7 @@ compile time): copy it into a `Triangulation_2` first (`Triangulation_2<Gt, Tds>
 Complexity: each swap updates the queue with the four edges of the quadrilateral (twelve edges
 for criteria that use the outer vertices), in logarithmic time each.
 */
-template <class Triangulation, class SwapCriterion,
+template <class ConcurrencyTag = Sequential_tag, class Triangulation, class SwapCriterion,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Flip_statistics
 optimize_triangulation_2(Triangulation& triangulation, SwapCriterion& criterion,
@@ -96,7 +106,7 @@ optimize_triangulation_2(Triangulation& triangulation, SwapCriterion& criterion,
   if (triangulation.dimension() < 2)
     return Flip_statistics();
   internal::Triangulation_2_swap_adaptor<Triangulation> adaptor(triangulation);
-  return internal::optimize_with_adaptor(adaptor, criterion, np);
+  return internal::optimize_with_adaptor<ConcurrencyTag>(adaptor, criterion, np);
 }
 
 } // namespace Data_dependent_triangulation

@@ -18,6 +18,11 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/estimate_vertex_gradients.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+#endif
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -246,7 +251,9 @@ const char* const optimization_text =
     "  The report adds energy_before (the spline on the initial triangulation, with the\n"
     "  gradients of the first round) and energy_after (on the result, with the gradients used for\n"
     "  the output), swaps, passes, exact_stage_calls, invalid_candidates, min_angle_deg_before,\n"
-    "  min_angle_deg_after, the criterion and one entry per round.\n";
+    "  min_angle_deg_after, the criterion and one entry per round. With the energy criterion a\n"
+    "  round's energy_after is its energy_before minus the certified decrease of its swaps when\n"
+    "  that is as tight as a new certified sum (energy_after_from_decreases).\n";
 
 const char* const exit_text =
     "\n"
@@ -645,7 +652,10 @@ typedef std::function<void(const std::vector<Point_3>&, double*, std::vector<Que
 struct Fitted {
   std::string triangulation, gradients;
   std::optional<DDT::Gradient_estimation_status> gradient_status; // none for given gradients
-  std::vector<Triangle> triangles; // row indices, in the orientation used
+  std::size_t number_of_triangles = 0;
+  /// Calls its argument on every triangle (row indices, in the orientation used), in a fixed
+  /// order: no copy of the triangles is kept (48 MB for 10^6 sites).
+  std::function<void(const std::function<void(const Triangle&)>&)> for_each_triangle;
   std::vector<std::string> value_columns;
   std::function<double()> energy;
   Batch_evaluation evaluate;
@@ -802,11 +812,43 @@ Json_object evaluate_queries(const Fit_options& o, const Sites& sites, const Fit
   return report.add("file", o.query).add("output", o.query_out);
 }
 
-void write_triangles(const std::string& path, const std::vector<Triangle>& triangles) {
-  std::string text;
-  for (const Triangle& t : triangles)
-    text += std::to_string(t[0]) + ' ' + std::to_string(t[1]) + ' ' + std::to_string(t[2]) + '\n';
-  write_text_file(path, text);
+/// Calls `f` on every finite face of `tr` as a triangle of row indices, in the iteration order.
+template <class F> void for_each_planar_triangle(const Planar_triangulation& tr, const F& f) {
+  for (Planar_triangulation::Face_handle face : tr.finite_face_handles())
+    f(Triangle{{face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info()}});
+}
+
+/// The smallest angle of the triangles that `for_each_triangle` visits, in pieces of 2^16
+/// triangles: the minimum of the pieces' minima is the same number, without a copy of all of them.
+template <class ForEachTriangle>
+double min_angle_in_pieces(const Sites& sites, const ForEachTriangle& for_each_triangle) {
+  const std::size_t piece = std::size_t(1) << 16;
+  std::vector<Triangle> triangles;
+  triangles.reserve(piece);
+  double min_angle = 180;
+  for_each_triangle([&](const Triangle& t) {
+    triangles.push_back(t);
+    if (triangles.size() == piece) {
+      min_angle = std::min(min_angle, min_angle_degrees(sites, triangles));
+      triangles.clear();
+    }
+  });
+  return std::min(min_angle, min_angle_degrees(sites, triangles));
+}
+
+void write_triangles(const std::string& path, const Fitted& fitted) {
+  // in pieces of about 1 MB: a whole file of 2 x 10^6 triangles would take 44 MB at the peak
+  write_text_file_with(path, [&](std::ostream& out) {
+    std::string text;
+    fitted.for_each_triangle([&](const Triangle& t) {
+      text += std::to_string(t[0]) + ' ' + std::to_string(t[1]) + ' ' + std::to_string(t[2]) + '\n';
+      if (text.size() >= (std::size_t(1) << 20)) {
+        out << text;
+        text.clear();
+      }
+    });
+    out << text;
+  });
 }
 
 /// The output stage shared by all modes: energy, grid, queries, sampled mesh, report.
@@ -827,12 +869,15 @@ void finish(const Fit_options& o, const Sites& sites, const Fitted& fitted, Timi
     report.add_null("gradient_status");
   report.add("extrapolation", o.extrapolation_name)
       .add("vertices", sites.points.size())
-      .add("triangles", fitted.triangles.size());
+      .add("triangles", fitted.number_of_triangles);
 
   Stopwatch watch;
-  const double energy = fitted.energy();
+  const double energy = optimization.energy_after ? *optimization.energy_after : fitted.energy();
   timings.energy += watch.seconds();
-  report.add("energy", energy).add("min_angle_deg", min_angle_degrees(sites, fitted.triangles));
+  report.add("energy", energy)
+      .add("min_angle_deg", optimization.min_angle_after
+                                ? *optimization.min_angle_after
+                                : min_angle_in_pieces(sites, fitted.for_each_triangle));
   if (optimization.present)
     report.add_members(optimization.members);
 
@@ -844,10 +889,10 @@ void finish(const Fit_options& o, const Sites& sites, const Fitted& fitted, Timi
   report.add("outside_queries", outside);
 
   if (!o.mesh_out.empty()) {
-    check_output_size(std::uint64_t(fitted.triangles.size()) * o.subdivisions * o.subdivisions,
+    check_output_size(std::uint64_t(fitted.number_of_triangles) * o.subdivisions * o.subdivisions,
                       "triangles",
                       "--subdivisions " + std::to_string(o.subdivisions) + " on " +
-                          std::to_string(fitted.triangles.size()) + " triangles",
+                          std::to_string(fitted.number_of_triangles) + " triangles",
                       o.allow_large_output);
     Mesh sampled;
     watch = Stopwatch();
@@ -861,7 +906,7 @@ void finish(const Fit_options& o, const Sites& sites, const Fitted& fitted, Timi
                                .add("triangles", std::size_t(sampled.number_of_faces())));
   }
   if (!o.triangles_out.empty())
-    write_triangles(o.triangles_out, fitted.triangles);
+    write_triangles(o.triangles_out, fitted);
 
   Json_object seconds;
   seconds.add("triangulation", timings.triangulation).add("gradients", timings.gradients);
@@ -1041,22 +1086,39 @@ Triangle_list read_checked_triangles(const Fit_options& o, const Sites& sites, M
 }
 
 double min_angle_degrees(const Sites& sites, const std::vector<Triangle>& triangles) {
-  double min_angle = 180;
-  for (const Triangle& t : triangles)
-    for (int k = 0; k < 3; ++k) {
-      const Vector_3 u = sites.points[t[(k + 1) % 3]] - sites.points[t[k]];
-      const Vector_3 v = sites.points[t[(k + 2) % 3]] - sites.points[t[k]];
-      // atan2 stays accurate for angles near 0 and 180 degrees, unlike acos
-      const double angle = std::atan2(std::sqrt(CGAL::cross_product(u, v).squared_length()), u * v);
-      min_angle = std::min(min_angle, angle * 180 / CGAL_PI);
-    }
-  return min_angle;
+  auto min_angle_of = [&](std::size_t begin, std::size_t end, double min_angle) {
+    for (std::size_t i = begin; i < end; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const Triangle& t = triangles[i];
+        const Vector_3 u = sites.points[t[(k + 1) % 3]] - sites.points[t[k]];
+        const Vector_3 v = sites.points[t[(k + 2) % 3]] - sites.points[t[k]];
+        // atan2 stays accurate for angles near 0 and 180 degrees, unlike acos
+        const double angle =
+            std::atan2(std::sqrt(CGAL::cross_product(u, v).squared_length()), u * v);
+        min_angle = std::min(min_angle, angle * 180 / CGAL_PI);
+      }
+    return min_angle;
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  // The minimum does not depend on the order: the threads give the sequential result.
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, triangles.size(), 4096), 180.0,
+      [&](const tbb::blocked_range<std::size_t>& r, double m) {
+        return min_angle_of(r.begin(), r.end(), m);
+      },
+      [](double x, double y) { return std::min(x, y); });
+#else
+  return min_angle_of(0, triangles.size(), 180.0);
+#endif
+}
+
+double min_angle_degrees(const Sites& sites, const Planar_triangulation& tr) {
+  return min_angle_in_pieces(sites, [&](const auto& f) { for_each_planar_triangle(tr, f); });
 }
 
 std::vector<Triangle> triangles_of(const Planar_triangulation& tr) {
   std::vector<Triangle> triangles;
-  for (Planar_triangulation::Face_handle f : tr.finite_face_handles())
-    triangles.push_back({{f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()}});
+  for_each_planar_triangle(tr, [&](const Triangle& t) { triangles.push_back(t); });
   return triangles;
 }
 
@@ -1098,9 +1160,22 @@ DDT::Gradient_estimation_status tangent_plane_gradients(const Mesh& mesh, const 
 
 double planar_energy(const Planar_triangulation& tr, const Sites& sites,
                      const std::vector<Vector_2>& gradients) {
-  return input_energy(sites, Planar_interpolant(tr, Planar_row_map<double>{&sites.values},
-                                                Planar_row_map<Vector_2>{&gradients})
-                                 .thin_plate_energy<CGAL::Parallel_if_available_tag>());
+  return planar_energy_value(tr, sites, gradients).reported;
+}
+
+Energy_value planar_energy_value(const Planar_triangulation& tr, const Sites& sites,
+                                 const std::vector<Vector_2>& gradients) {
+  const CGAL::Interval_nt<> e = Planar_interpolant(tr, Planar_row_map<double>{&sites.values},
+                                                   Planar_row_map<Vector_2>{&gradients})
+                                    .thin_plate_energy_enclosure<CGAL::Parallel_if_available_tag>();
+  Energy_value r;
+  r.lower = e.inf();
+  r.upper = e.sup();
+  // the midpoint, as thin_plate_energy() returns it
+  r.reported = input_energy(
+      sites, DDT::internal::energy_midpoint(CGAL::Interval_nt_advanced(e.inf(), e.sup())));
+  r.to_input_exponent = sites.scaling.energy_exponent();
+  return r;
 }
 
 double scalar_mesh_energy(const Mesh& mesh, const Sites& sites,
@@ -1142,7 +1217,12 @@ void fit_mesh(const Fit_options& o, const Sites& sites, const Mesh& mesh,
   fitted.triangulation = triangulation;
   fitted.gradients = gradient_name;
   fitted.gradient_status = gradient_status;
-  fitted.triangles = triangles_of(mesh);
+  const std::vector<Triangle> triangles = triangles_of(mesh);
+  fitted.number_of_triangles = triangles.size();
+  fitted.for_each_triangle = [&](const std::function<void(const Triangle&)>& f) {
+    for (const Triangle& t : triangles)
+      f(t);
+  };
   fitted.value_columns = sites.mode == Mode::parametric ? std::vector<std::string>{"sx", "sy", "sz"}
                                                         : std::vector<std::string>{"s"};
   fitted.energy = [&] {
@@ -1222,7 +1302,10 @@ void fit_planar(const Fit_options& o, const Sites& sites, const Planar_triangula
   fitted.triangulation = triangulation;
   fitted.gradients = gradient_mode_name(o.gradients);
   fitted.gradient_status = status;
-  fitted.triangles = triangles_of(tr);
+  fitted.number_of_triangles = tr.number_of_faces();
+  fitted.for_each_triangle = [&](const std::function<void(const Triangle&)>& f) {
+    for_each_planar_triangle(tr, f);
+  };
   fitted.value_columns = {"s"};
   fitted.energy = [&] {
     return input_energy(sites, interpolant.thin_plate_energy<CGAL::Parallel_if_available_tag>());

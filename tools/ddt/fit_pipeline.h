@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstddef>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -136,9 +137,8 @@ struct Scaling {
   double coordinate_from_input(double x) const { return std::ldexp(x, -coordinate_exponent); }
   double value_to_input(double f) const { return std::ldexp(f, value_exponent); }
   /// E = integral of squared second derivatives over the area: E_input = E x 2^(2 (v - c)).
-  double energy_to_input(double e) const {
-    return std::ldexp(e, 2 * (value_exponent - coordinate_exponent));
-  }
+  double energy_to_input(double e) const { return std::ldexp(e, energy_exponent()); }
+  int energy_exponent() const { return 2 * (value_exponent - coordinate_exponent); }
 };
 
 /// The sites and their data. Planar sites have z = 0 and gradients (fx, fy, 0), so that the
@@ -174,6 +174,9 @@ struct Timings {
 struct Optimization_report {
   bool present = false;
   Json_object members;
+  /// The energy and the smallest angle of the final triangulation with the final gradients: the
+  /// output stage reports them instead of computing them a second time.
+  std::optional<double> energy_after, min_angle_after;
 };
 
 /// Estimation problems are warnings, not errors: every vertex still gets a gradient.
@@ -194,6 +197,8 @@ Triangle_list read_checked_triangles(const Fit_options& o, const Sites& sites, M
 
 /// The smallest angle of the triangles, in degrees, measured in R^3 (planar sites have z = 0).
 double min_angle_degrees(const Sites& sites, const std::vector<Triangle>& triangles);
+/// The same for the finite faces of `tr`, without a copy of all its triangles.
+double min_angle_degrees(const Sites& sites, const Planar_triangulation& tr);
 
 /// The finite faces of a planar triangulation as rows, counter-clockwise.
 std::vector<Triangle> triangles_of(const Planar_triangulation& tr);
@@ -240,9 +245,22 @@ template <class M> void write_mesh(const std::string& path, const M& mesh) {
   file.commit();
 }
 
+/// A thin-plate energy as reported (input units) and, where it is known, a certified enclosure
+/// [lower, upper] of it in the units of the swap criterion (the scaled data), which
+/// `ldexp(., to_input_exponent)` turns into input units.
+struct Energy_value {
+  double reported = 0;
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  int to_input_exponent = 0;
+};
+
 /// The thin-plate energy of the planar spline on `tr` (gradients by row).
 double planar_energy(const Planar_triangulation& tr, const Sites& sites,
                      const std::vector<Vector_2>& gradients);
+/// The same energy with its certified enclosure.
+Energy_value planar_energy_value(const Planar_triangulation& tr, const Sites& sites,
+                                 const std::vector<Vector_2>& gradients);
 /// The thin-plate energy of the spline of scalar data on the mesh (gradients by row).
 double scalar_mesh_energy(const Mesh& mesh, const Sites& sites,
                           const std::vector<Vector_3>& gradients);

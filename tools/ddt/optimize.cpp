@@ -6,6 +6,7 @@
 
 #include "errors.h"
 #include "fit_pipeline.h"
+#include "threads.h"
 
 #include <CGAL/Constrained_triangulation_2.h>
 #include <CGAL/Data_dependent_triangulation/Delaunay_criterion_2.h>
@@ -13,12 +14,14 @@
 #include <CGAL/Data_dependent_triangulation/Dyn_levin_rippa_criterion_2.h>
 #include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_2.h>
 #include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_3.h>
+#include <CGAL/Data_dependent_triangulation/internal/Filtered_thin_plate_energy.h>
 #include <CGAL/Data_dependent_triangulation/optimize_with_reestimation.h>
 #include <CGAL/optimize_triangle_mesh.h>
 #include <CGAL/optimize_triangulation_2.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <set>
@@ -145,25 +148,28 @@ public:
     std::size_t budget = p_.max_swaps ? *p_.max_swaps : std::numeric_limits<std::size_t>::max();
     auto one_round = [&]() {
       Json_object round;
-      const double before = timed_energy(energy);
+      const Energy_value before = timed_energy(energy);
       const Stopwatch watch;
       const DDT::Flip_statistics s = pass(budget);
       timings_.optimization += watch.seconds();
       budget -= std::min(budget, s.number_of_swaps);
       // No swap: the same triangulation with the same gradients, so the same energy (the sum is
       // deterministic) without a second pass.
-      const double after = s.number_of_swaps == 0 ? before : timed_energy(energy);
+      const std::optional<Energy_value> updated =
+          s.number_of_swaps == 0 ? before : updated_energy(before, s);
+      const Energy_value after = updated ? *updated : timed_energy(energy);
       if (rounds_.empty())
-        energy_before_ = before;
-      energy_after_ = after;
+        energy_before_ = before.reported;
+      energy_after_ = after.reported;
       round.add("swaps", s.number_of_swaps)
           .add("passes", s.number_of_passes)
           .add("evaluations", s.number_of_evaluations)
           .add("exact_stage_calls", s.number_of_exact_evaluations)
           .add("invalid_candidates", s.number_of_invalid_candidates)
           .add("stopped_early", s.stopped_early)
-          .add("energy_before", before)
-          .add("energy_after", after);
+          .add("energy_before", before.reported)
+          .add("energy_after", after.reported)
+          .add("energy_after_from_decreases", s.number_of_swaps > 0 && updated.has_value());
       rounds_.push_back(round);
       return s;
     };
@@ -188,6 +194,9 @@ public:
     }
     Optimization_report r;
     r.present = true;
+    if (!rounds_.empty())
+      r.energy_after = energy_after_;
+    r.min_angle_after = min_angle_after;
     Json_object& m = r.members;
     m.add("initial_triangulation", initial).add("criterion", criterion_name(p_.criterion));
     if (is_dyn_levin_rippa(p_.criterion))
@@ -216,11 +225,31 @@ public:
   }
 
 private:
-  template <class Energy> double timed_energy(Energy& energy) {
+  template <class Energy> Energy_value timed_energy(Energy& energy) {
     const Stopwatch watch;
-    const double e = energy();
+    const Energy_value e = energy();
     timings_.energy += watch.seconds();
     return e;
+  }
+
+  /// The energy after a pass of the energy criterion without a new pass: the enclosure before
+  /// minus the certified enclosure of the swaps' total decrease, if it is as tight as a full
+  /// pass's (DDT::internal::thin_plate_energy_relative_tolerance); the midpoint is reported.
+  std::optional<Energy_value> updated_energy(const Energy_value& before,
+                                             const DDT::Flip_statistics& s) const {
+    if (p_.criterion != Criterion::energy)
+      return std::nullopt; // the pass certified another cost
+    Energy_value after = before;
+    if (!s.certified_cost_after(before.lower, before.upper, after.lower, after.upper) ||
+        !(after.lower > 0) ||
+        !(after.upper - after.lower <=
+          DDT::internal::thin_plate_energy_relative_tolerance * after.lower))
+      return std::nullopt;
+    const CGAL::Interval_nt_advanced e(after.lower, after.upper);
+    after.reported = std::ldexp(DDT::internal::energy_midpoint(e), after.to_input_exponent);
+    if (!std::isfinite(after.reported))
+      return std::nullopt; // the full pass reports the overflow
+    return after;
   }
 
   /// Which gradients energy_before and energy_after use.
@@ -264,7 +293,7 @@ void optimize_planar(const Fit_options& o, const Sites& sites) {
     initial = "given";
   }
   timings.triangulation = watch.seconds();
-  const double min_angle_before = min_angle_degrees(sites, triangles_of(tr));
+  const double min_angle_before = min_angle_degrees(sites, tr);
 
   std::vector<Vector_2> gradients;
   std::optional<DDT::Gradient_estimation_status> status;
@@ -276,17 +305,19 @@ void optimize_planar(const Fit_options& o, const Sites& sites) {
         gradients.emplace_back(g.x(), g.y());
     } else {
       status = estimate_planar_gradients(o.gradients, tr, sites, gradients);
+      release_freed_memory();
     }
     timings.gradients += w.seconds();
   };
   estimate();
 
   Rounds rounds(p, gradient_mode_name(o.gradients), o.gradients != Gradient_mode::given, timings);
-  auto energy = [&]() { return planar_energy(tr, sites, gradients); };
+  auto energy = [&]() { return planar_energy_value(tr, sites, gradients); };
   auto run = [&](auto& criterion) {
     rounds.run(
         [&](std::size_t limit) {
-          return DDT::optimize_triangulation_2(tr, criterion, flip_parameters(p, limit));
+          return DDT::optimize_triangulation_2<CGAL::Parallel_if_available_tag>(
+              tr, criterion, flip_parameters(p, limit));
         },
         energy, estimate);
   };
@@ -319,7 +350,7 @@ void optimize_planar(const Fit_options& o, const Sites& sites) {
     break;
   }
   const Optimization_report report =
-      rounds.report(initial, min_angle_before, min_angle_degrees(sites, triangles_of(tr)));
+      rounds.report(initial, min_angle_before, min_angle_degrees(sites, tr));
   fit_planar(o, sites, tr, "ddt", gradients, status, timings, report);
 }
 
@@ -377,7 +408,7 @@ void optimize_mesh(const Fit_options& o, const Sites& sites) {
     estimate();
     Rounds rounds(p, "vertex-normal projectors", true, timings);
     const std::vector<std::array<double, 3>> coordinates = coordinates_of(sites.points);
-    auto energy = [&]() { return parametric_mesh_energy(mesh, projectors); };
+    auto energy = [&]() { return Energy_value{parametric_mesh_energy(mesh, projectors)}; };
     run(rounds, Mesh_row_map<std::array<double, 3>>{&coordinates},
         Mesh_row_map<std::array<Vector_3, 3>>{&projectors}, energy, estimate);
     const Optimization_report report =
@@ -406,7 +437,7 @@ void optimize_mesh(const Fit_options& o, const Sites& sites) {
   };
   estimate();
   Rounds rounds(p, gradient_mode_name(o.gradients), o.gradients != Gradient_mode::given, timings);
-  auto energy = [&]() { return scalar_mesh_energy(mesh, sites, gradients); };
+  auto energy = [&]() { return Energy_value{scalar_mesh_energy(mesh, sites, gradients)}; };
   run(rounds, Mesh_row_map<double>{&sites.values}, Mesh_row_map<Vector_3>{&gradients}, energy,
       estimate);
   const Optimization_report report =

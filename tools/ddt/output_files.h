@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <string>
 #include <system_error>
 #include <unistd.h>
@@ -90,17 +91,22 @@ private:
   bool committed_ = false;
 };
 
-/// Writes `text` to `path`, complete or not at all.
-inline void write_text_file(const std::string& path, const std::string& text) {
+/// Writes to `path`, complete or not at all, the text that `write(out)` sends to the stream.
+template <class Write> void write_text_file_with(const std::string& path, const Write& write) {
   Staged_output file(path);
   std::ofstream out(file.path(), std::ios::binary);
   if (!out)
     throw Input_error("cannot write " + path + ": " + std::strerror(errno));
-  out << text;
+  write(out);
   out.close();
   if (!out)
     throw Input_error("cannot write " + path + ": write failed");
   file.commit();
+}
+
+/// Writes `text` to `path`, complete or not at all.
+inline void write_text_file(const std::string& path, const std::string& text) {
+  write_text_file_with(path, [&](std::ostream& out) { out << text; });
 }
 
 } // namespace ddt

@@ -13,6 +13,9 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
 #endif
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace ddt {
 
@@ -66,6 +69,15 @@ private:
   std::unique_ptr<tbb::global_control> control_;
 #endif
 };
+
+/// Gives the memory that the worker threads freed back to the system. glibc keeps it in the
+/// threads' own arenas, where the main thread cannot reuse it: after the parallel gradient
+/// estimation of 10^6 nodes that raised the peak of the flips that follow by 16 MB.
+inline void release_freed_memory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
 
 } // namespace ddt
 

@@ -52,6 +52,15 @@ public:
   /// flipper reports the increase in `Flip_statistics::number_of_exact_evaluations`.
   std::size_t number_of_exact_evaluations() const;
 
+  /// `true` if `evaluate()` may run at the same time in several threads on copies of the criterion
+  /// (made by its copy constructor); `optimize_triangulation_2()` with `CGAL::Parallel_tag` then
+  /// evaluates every edge once on all cores. Requires `reset_statistics()` and `add_statistics()`.
+  static constexpr bool is_concurrently_evaluable = false;
+  /// Sets the counters to zero (called on the copies before they evaluate).
+  void reset_statistics();
+  /// Adds the counters of `copy` to this criterion's (after the copies evaluated).
+  void add_statistics(const SwapCriterion& copy);
+
   /// The decrease of the cost by the swap in double, also when it is negative: needed by
   /// look-ahead and annealing, which make uphill moves.
   template <class VertexHandle, class Point>

@@ -26,6 +26,13 @@ A model of `SwapCriterion`, independent of the data; the baseline of the data-de
 */
 template <class Gt> class Delaunay_criterion_2 {
 public:
+  /// Evaluates concurrently (no state but the traits; see `optimize_triangulation_2`).
+  static constexpr bool is_concurrently_evaluable = true;
+  /// Nothing to count.
+  void reset_statistics() {}
+  /// Nothing to count.
+  void add_statistics(const Delaunay_criterion_2&) {}
+
   /// \param gt the traits
   explicit Delaunay_criterion_2(const Gt& gt = Gt()) : side_(gt) {}
 

@@ -62,12 +62,16 @@ inline bool fit_is_settled(const std::vector<std::pair<double, std::size_t>>& fo
   return fit.last_neighbour_read < tied;
 }
 
+/// The gradient of each vertex's fit (16 bytes a vertex: the statuses are reduced as the fits are
+/// made, so that the buffer holds only what is written out).
+typedef std::vector<std::array<double, 2>> Fitted_gradients;
+
 /// The fits of vertices [begin, end) from a Delaunay triangulation's edges; vertices whose
 /// neighbours are not settled are marked in `needs_tree` instead.
 inline Gradient_estimation_status fit_by_expansion(const Local_fit_problem& problem,
                                                    const Vertex_adjacency& adjacency,
                                                    std::size_t begin, std::size_t end,
-                                                   std::vector<Quadratic_fit_result>& fits,
+                                                   Fitted_gradients& fits,
                                                    std::vector<unsigned char>& needs_tree) {
   Nearest_vertices_by_expansion nearest(problem.points, adjacency);
   std::vector<std::pair<double, std::size_t>> found;
@@ -79,48 +83,57 @@ inline Gradient_estimation_status fit_by_expansion(const Local_fit_problem& prob
       needs_tree[k] = 1;
       continue;
     }
-    fits[k] = fit_nearest(problem, k, found, neighbours);
-    if (fit_is_settled(found, problem.lmax, fits[k]))
-      status = worse(status, fits[k].status);
+    const Quadratic_fit_result fit = fit_nearest(problem, k, found, neighbours);
+    fits[k] = {{fit.gx, fit.gy}};
+    if (fit_is_settled(found, problem.lmax, fit))
+      status = worse(status, fit.status);
     else
       needs_tree[k] = 1;
   }
   return status;
 }
 
-/// The fits of the vertices `which[begin, end)` with kd-tree neighbours.
+/// The fits of the vertices `which[begin, end)` (of [begin, end) if `which` is null) with kd-tree
+/// neighbours.
 inline Gradient_estimation_status fit_by_kd_tree(const Local_fit_problem& problem,
                                                  const Kd_tree_nearest_vertices& tree,
-                                                 const std::vector<std::size_t>& which,
+                                                 const std::vector<std::size_t>* which,
                                                  std::size_t begin, std::size_t end,
-                                                 std::vector<Quadratic_fit_result>& fits) {
+                                                 Fitted_gradients& fits) {
   std::vector<std::pair<double, std::size_t>> found;
   std::vector<Fit_neighbour> neighbours;
   Gradient_estimation_status status = Gradient_estimation_status::ok;
   for (std::size_t i = begin; i < end; ++i) {
-    const std::size_t k = which[i];
+    const std::size_t k = which ? (*which)[i] : i;
     tree.collect(k, problem.lmax, found);
-    fits[k] = fit_nearest(problem, k, found, neighbours);
-    status = worse(status, fits[k].status);
+    const Quadratic_fit_result fit = fit_nearest(problem, k, found, neighbours);
+    fits[k] = {{fit.gx, fit.gy}};
+    status = worse(status, fit.status);
   }
   return status;
 }
 
 /// Every vertex's fit: along Delaunay edges when asked and allowed, else by kd-tree.
 template <class ConcurrencyTag, class Triangulation>
-Gradient_estimation_status
-fit_all_vertices(const Triangulation& tr, const Indexed_vertices<Triangulation>& data,
-                 const Local_fit_problem& problem, Neighbour_search search,
-                 std::vector<Quadratic_fit_result>& fits) {
+Gradient_estimation_status fit_all_vertices(const Triangulation& tr,
+                                            const Indexed_vertices<Triangulation>& data,
+                                            const Local_fit_problem& problem,
+                                            Neighbour_search search, Fitted_gradients& fits) {
   const std::size_t n = data.size();
-  std::vector<unsigned char> needs_tree(n, 1);
   Gradient_estimation_status status = Gradient_estimation_status::ok;
-  if (search == Neighbour_search::delaunay_edges && is_delaunay_in_double(tr, data)) {
+  if (search != Neighbour_search::delaunay_edges || !is_delaunay_in_double(tr, data)) {
+    // every vertex by kd-tree, without a list of them
+    const Kd_tree_nearest_vertices tree(data.points);
+    return reduce_status_over_blocks<ConcurrencyTag>(n, 64, [&](std::size_t b, std::size_t e) {
+      return fit_by_kd_tree(problem, tree, nullptr, b, e, fits);
+    });
+  }
+  std::vector<unsigned char> needs_tree(n, 0);
+  {
     const Vertex_adjacency adjacency = vertex_adjacency(tr, data);
     // Large blocks: each allocates visit marks for all vertices.
     const std::size_t grain = std::max<std::size_t>(1024, n / 64);
     status = reduce_status_over_blocks<ConcurrencyTag>(n, grain, [&](std::size_t b, std::size_t e) {
-      std::fill(needs_tree.begin() + std::ptrdiff_t(b), needs_tree.begin() + std::ptrdiff_t(e), 0);
       return fit_by_expansion(problem, adjacency, b, e, fits, needs_tree);
     });
   }
@@ -133,7 +146,7 @@ fit_all_vertices(const Triangulation& tr, const Indexed_vertices<Triangulation>&
   const Kd_tree_nearest_vertices tree(data.points);
   return worse(status, reduce_status_over_blocks<ConcurrencyTag>(
                            which.size(), 64, [&](std::size_t b, std::size_t e) {
-                             return fit_by_kd_tree(problem, tree, which, b, e, fits);
+                             return fit_by_kd_tree(problem, tree, &which, b, e, fits);
                            }));
 }
 
@@ -210,23 +223,27 @@ estimate_gradients_local_fit(const Triangulation& tr, const ValueMap& values, Gr
       get_parameter(np, internal_np::neighbour_search_t()), Neighbour_search::kd_tree);
   const std::size_t lmax_absolute = 40; // QSHEP2's LMAX
 
-  // the kd-tree search needs no lookup from vertex handles to numbers; the edge search does
-  const internal::Indexed_vertices<Triangulation> data(tr, values,
-                                                       search == Neighbour_search::delaunay_edges);
+  // the kd-tree search needs neither handles nor their lookup (the output walks the vertices in
+  // the same order); the edge search needs both
+  const bool by_edges = search == Neighbour_search::delaunay_edges;
+  const internal::Indexed_vertices<Triangulation> data(tr, values, by_edges, by_edges);
   const std::size_t n = data.size();
   if (n < 3) {
-    for (auto v : data.vertices)
+    for (auto v : tr.finite_vertex_handles())
       internal::put_gradient_2(gradients, v, 0.0, 0.0);
     return Gradient_estimation_status::too_few_neighbours;
   }
   const std::size_t lmax = std::min(lmax_absolute, n - 1);
   const std::size_t nq = std::min(std::max<std::size_t>(requested, 5), lmax);
   const internal::Local_fit_problem problem{data.points, data.values, lmax, nq};
-  std::vector<internal::Quadratic_fit_result> fits(n);
+  internal::Fitted_gradients fits(n);
   const Gradient_estimation_status status =
       internal::fit_all_vertices<ConcurrencyTag>(tr, data, problem, search, fits);
-  for (std::size_t k = 0; k < n; ++k)
-    internal::put_gradient_2(gradients, data.vertices[k], fits[k].gx, fits[k].gy);
+  std::size_t k = 0;
+  for (auto v : tr.finite_vertex_handles()) {
+    internal::put_gradient_2(gradients, v, fits[k][0], fits[k][1]);
+    ++k;
+  }
   return status;
 }
 

@@ -44,6 +44,14 @@ struct Compare_swap_energy_statistics {
   /// Number of comparisons that neither the double nor the interval stage could certify and that
   /// were therefore evaluated again with exact rationals.
   std::size_t number_of_exact_evaluations = 0;
+
+  Compare_swap_energy_statistics& operator+=(const Compare_swap_energy_statistics& other) {
+    number_of_calls += other.number_of_calls;
+    number_of_double_stage_decisions += other.number_of_double_stage_decisions;
+    number_of_interval_stage_decisions += other.number_of_interval_stage_decisions;
+    number_of_exact_evaluations += other.number_of_exact_evaluations;
+    return *this;
+  }
 };
 
 /// \ingroup PkgDataDependentTriangulationRef
@@ -330,6 +338,8 @@ public:
   }
   const Compare_swap_energy_statistics& statistics() const { return shared_ ? *shared_ : own_; }
   void reset_statistics() const { counters() = Compare_swap_energy_statistics(); }
+  /// Adds counts made elsewhere (by copies that evaluated in other threads).
+  void add_statistics(const Compare_swap_energy_statistics& other) const { counters() += other; }
 
 protected:
   // The comparison; if `decrease` is not null, also a certified enclosure of E(old) - E(new)

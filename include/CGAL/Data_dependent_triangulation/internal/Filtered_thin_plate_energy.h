@@ -142,10 +142,11 @@ void enclose_elements(const Enclose& enclose, const std::vector<std::size_t>* in
 /// enclosure of the sum is tight (at most twice the elements needed, O(n log n) bookkeeping).
 /// The elements are evaluated on all cores with `Parallel_tag`; the sums are sequential, so the
 /// result is the same bit for bit.
-/// \return the midpoint of the final enclosure (which contains the exact sum); `+inf` if the
-///         sum exceeds the largest double.
+/// \return the final enclosure, which contains the exact sum (its upper bound is `+inf` if the
+///         sum exceeds the largest double).
 template <class ConcurrencyTag = Sequential_tag, class Approximate, class Exact>
-double certified_energy_sum(std::size_t n, const Approximate& approximate, const Exact& exact) {
+Interval_nt_advanced certified_energy_enclosure(std::size_t n, const Approximate& approximate,
+                                                const Exact& exact) {
   std::vector<Interval_nt_advanced> bounds(n);
   enclose_elements<ConcurrencyTag>(approximate, nullptr, 0, n, bounds);
   Interval_nt_advanced total = interval_sum(bounds);
@@ -163,9 +164,20 @@ double certified_energy_sum(std::size_t n, const Approximate& approximate, const
       total = interval_sum(bounds);
     }
   }
+  return total;
+}
+
+/// The midpoint of an energy enclosure (the reported energy); `+inf` if it is not finite.
+inline double energy_midpoint(const Interval_nt_advanced& total) {
   if (!std::isfinite(total.sup()))
     return std::numeric_limits<double>::infinity();
   return total.inf() + (total.sup() - total.inf()) / 2;
+}
+
+/// The midpoint of `certified_energy_enclosure`.
+template <class ConcurrencyTag = Sequential_tag, class Approximate, class Exact>
+double certified_energy_sum(std::size_t n, const Approximate& approximate, const Exact& exact) {
+  return energy_midpoint(certified_energy_enclosure<ConcurrencyTag>(n, approximate, exact));
 }
 
 } // namespace internal

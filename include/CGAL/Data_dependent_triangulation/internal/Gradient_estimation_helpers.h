@@ -75,6 +75,8 @@ public:
 /// coordinates and values in double.
 template <class Triangulation> struct Indexed_vertices {
   typedef typename Triangulation::Vertex_handle Vertex_handle;
+  // vertex k of the triangulation's iteration order; empty unless asked for (the caller then
+  // walks the finite vertices in that order itself)
   std::vector<Vertex_handle> vertices;
   // lookup only (the order comes from `vertices`); empty unless asked for: at two slots a vertex
   // or more it is the largest piece of this structure
@@ -83,20 +85,23 @@ template <class Triangulation> struct Indexed_vertices {
   std::vector<double> values;
 
   template <class ValueMap>
-  Indexed_vertices(const Triangulation& tr, const ValueMap& value_map, bool with_index = true)
+  Indexed_vertices(const Triangulation& tr, const ValueMap& value_map, bool with_index = true,
+                   bool with_handles = true)
       : index(with_index ? tr.number_of_vertices() : 0) {
-    vertices.reserve(tr.number_of_vertices());
+    if (with_handles)
+      vertices.reserve(tr.number_of_vertices());
     points.reserve(tr.number_of_vertices());
     values.reserve(tr.number_of_vertices());
     for (Vertex_handle v : tr.finite_vertex_handles()) {
       if (with_index)
-        index.emplace(v, vertices.size());
-      vertices.push_back(v);
+        index.emplace(v, points.size());
+      if (with_handles)
+        vertices.push_back(v);
       points.push_back(planar_coordinates(v->point()));
       values.push_back(CGAL::to_double(get(value_map, v)));
     }
   }
-  std::size_t size() const { return vertices.size(); }
+  std::size_t size() const { return points.size(); }
 };
 
 /// Writes (gx, gy) to a `Vector_2` map.

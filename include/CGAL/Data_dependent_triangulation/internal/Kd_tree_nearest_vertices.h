@@ -12,10 +12,15 @@
 #include <CGAL/Search_traits_2.h>
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/assertions.h>
 #include <CGAL/property_map.h>
+
+#include <boost/iterator/counting_iterator.hpp>
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -28,37 +33,36 @@ class Kd_tree_nearest_vertices {
   typedef CGAL::Simple_cartesian<double> DK;
   typedef DK::Point_2 DPoint;
   typedef CGAL::Pointer_property_map<DPoint>::type Point_map;
-  typedef CGAL::Search_traits_adapter<std::size_t, Point_map, CGAL::Search_traits_2<DK>> Traits;
+  // Vertices by 32-bit number: the tree keeps a copy of every number (4 MB less at 10^6).
+  typedef std::uint32_t Number;
+  typedef CGAL::Search_traits_adapter<Number, Point_map, CGAL::Search_traits_2<DK>> Traits;
   typedef CGAL::Orthogonal_k_neighbor_search<
-      Traits, CGAL::Distance_adapter<std::size_t, Point_map,
+      Traits, CGAL::Distance_adapter<Number, Point_map,
                                      CGAL::Euclidean_distance<CGAL::Search_traits_2<DK>>>>
       Search;
 
   const std::vector<std::array<double, 2>>& points_;
   std::vector<DPoint> tree_points_;
-  std::vector<std::size_t> ids_;
   Point_map point_map_;
   typename Search::Tree tree_;
 
   static std::vector<DPoint> tree_points(const std::vector<std::array<double, 2>>& points) {
+    CGAL_precondition(points.size() <= std::numeric_limits<Number>::max());
     std::vector<DPoint> result;
     result.reserve(points.size());
     for (const auto& p : points)
       result.emplace_back(p[0], p[1]);
     return result;
   }
-  static std::vector<std::size_t> numbers(std::size_t n) {
-    std::vector<std::size_t> result(n);
-    for (std::size_t i = 0; i < n; ++i)
-      result[i] = i;
-    return result;
-  }
 
 public:
   explicit Kd_tree_nearest_vertices(const std::vector<std::array<double, 2>>& points)
-      : points_(points), tree_points_(tree_points(points)), ids_(numbers(points.size())),
+      : points_(points), tree_points_(tree_points(points)),
         point_map_(CGAL::make_property_map(tree_points_)),
-        tree_(ids_.begin(), ids_.end(), typename Search::Splitter(), Traits(point_map_)) {
+        // the tree keeps its own copy of the numbers: no list of them is made here
+        tree_(boost::counting_iterator<Number>(0),
+              boost::counting_iterator<Number>(Number(points.size())), typename Search::Splitter(),
+              Traits(point_map_)) {
     tree_.build(); // before any concurrent search
   }
   Kd_tree_nearest_vertices(const Kd_tree_nearest_vertices&) = delete; // the map points inside

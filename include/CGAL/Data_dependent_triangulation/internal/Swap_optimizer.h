@@ -18,6 +18,7 @@
 
 #include <CGAL/Data_dependent_triangulation/Flip_statistics.h>
 #include <CGAL/Data_dependent_triangulation/Swap_configuration.h>
+#include <CGAL/Data_dependent_triangulation/internal/Concurrency.h>
 #include <CGAL/Data_dependent_triangulation/parameters.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Named_function_parameters.h>
@@ -33,6 +34,10 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/enumerable_thread_specific.h>
+#endif
 
 namespace CGAL {
 namespace Data_dependent_triangulation {
@@ -80,16 +85,27 @@ template <class C> std::size_t exact_evaluations_of(const C& criterion) {
     return 0;
 }
 
+// A criterion whose evaluate() may run on copies in several threads at once: it declares
+// `static constexpr bool is_concurrently_evaluable = true` and has `reset_statistics()` and
+// `add_statistics(const Criterion&)`, so that the copies' counters are added back.
+template <class C, class = void> struct Is_concurrently_evaluable : std::false_type {};
+template <class C>
+struct Is_concurrently_evaluable<C, std::void_t<decltype(C::is_concurrently_evaluable)>>
+    : std::integral_constant<bool, C::is_concurrently_evaluable> {};
+
 struct No_callback {
   template <class S> bool operator()(const S&) const { return true; }
 };
 
-template <class Adaptor, class Criterion, class Callback> class Swap_optimizer {
+template <class Adaptor, class Criterion, class Callback, class ConcurrencyTag = Sequential_tag>
+class Swap_optimizer {
   typedef typename Adaptor::Edge Edge;
   typedef typename Adaptor::Vertex_handle Vertex_handle;
   typedef typename Adaptor::Configuration Configuration;
   static constexpr bool outer = Uses_outer_vertices<Criterion>::value;
   static constexpr Locality locality = locality_of<Criterion>;
+  static constexpr bool parallel_first_pass =
+      is_parallel<ConcurrencyTag> && Is_concurrently_evaluable<Criterion>::value;
 
   struct Candidate {
     double decrease;
@@ -166,7 +182,15 @@ public:
 private:
   // Fills q and the evaluation; true iff the edge must be swapped.
   bool decide(const Edge& e, Configuration& q, Swap_evaluation& evaluation) {
-    switch (m_.configuration(e, q, outer)) {
+    const Swap_status status = m_.configuration(e, q, outer);
+    if (status == Swap_status::valid)
+      evaluation = criterion_.evaluate(q);
+    return conclude(status, evaluation);
+  }
+
+  // The decision and the counts for a configuration of the given status (evaluated if valid).
+  bool conclude(Swap_status status, Swap_evaluation& evaluation) {
+    switch (status) {
     case Swap_status::not_a_candidate:
       return false;
     case Swap_status::invalid:
@@ -178,7 +202,6 @@ private:
       return true;
     case Swap_status::valid:
       ++stats_.number_of_evaluations;
-      evaluation = criterion_.evaluate(q);
       if (!(evaluation.approximate_decrease == evaluation.approximate_decrease))
         evaluation.approximate_decrease = 0; // NaN: keep the queue's order total
       return evaluation.comparison == SMALLER;
@@ -215,20 +238,23 @@ private:
     stats_.certified_decrease_upper = total.sup();
   }
 
-  void push(const Configuration& q, const Swap_evaluation& evaluation) {
+  void push(const std::array<Vertex_handle, 4>& vertices, const Swap_evaluation& evaluation) {
     queue_.push(Candidate{evaluation.approximate_decrease, evaluation.certified_decrease_lower,
-                          evaluation.certified_decrease_upper, q.vertices});
+                          evaluation.certified_decrease_upper, vertices});
   }
 
   void consider(const Edge& e) {
     Configuration q;
     Swap_evaluation evaluation;
     if (decide(e, q, evaluation))
-      push(q, evaluation);
+      push(q.vertices, evaluation);
   }
 
   void run_priority_queue() {
-    m_.for_each_edge([&](const Edge& e) { consider(e); });
+    if constexpr (parallel_first_pass)
+      consider_every_edge_in_parallel();
+    else
+      m_.for_each_edge([&](const Edge& e) { consider(e); });
     stats_.number_of_passes = 1;
     while (!queue_.empty()) {
       const Candidate top = queue_.top();
@@ -255,7 +281,7 @@ private:
         if (!decide(e, q, evaluation))
           continue;
         if (evaluation.approximate_decrease != top.decrease) {
-          push(q, evaluation);
+          push(q.vertices, evaluation);
           continue;
         }
       }
@@ -263,6 +289,61 @@ private:
         return;
       m_.for_each_edge_near(e, locality, [&](const Edge& near) { consider(near); });
     }
+  }
+
+  // The first evaluation of every edge, in blocks: the configurations and the criterion on all
+  // cores (copies of the criterion, one per thread, whose counters are added back), then the
+  // counts and the queue in the order of the edges, as the sequential pass does, so that the
+  // queue, and hence the result, is the same.
+  void consider_every_edge_in_parallel() {
+#ifdef CGAL_LINKED_WITH_TBB
+    Criterion exemplar(criterion_);
+    exemplar.reset_statistics();
+    tbb::enumerable_thread_specific<Criterion> copies(exemplar);
+    std::vector<Edge> block;
+    std::vector<First_evaluation> results;
+    block.reserve(first_pass_block);
+    auto flush = [&]() {
+      evaluate_block(block, copies, results);
+      for (First_evaluation& r : results)
+        if (conclude(r.status, r.evaluation))
+          push(r.vertices, r.evaluation);
+      block.clear();
+    };
+    m_.for_each_edge([&](const Edge& e) {
+      block.push_back(e);
+      if (block.size() == first_pass_block)
+        flush();
+    });
+    flush();
+    for (const Criterion& copy : copies)
+      criterion_.add_statistics(copy);
+#endif
+  }
+
+  struct First_evaluation {
+    Swap_status status;
+    Swap_evaluation evaluation;
+    std::array<Vertex_handle, 4> vertices;
+  };
+  static constexpr std::size_t first_pass_block = std::size_t(1) << 16;
+
+  template <class Copies>
+  void evaluate_block(const std::vector<Edge>& block, Copies& copies,
+                      std::vector<First_evaluation>& results) const {
+    results.resize(block.size());
+    for_each_index<Parallel_tag>(
+        0, block.size(),
+        [&](std::size_t i) {
+          Configuration q;
+          First_evaluation& r = results[i];
+          r.status = m_.configuration(block[i], q, outer);
+          // a fresh evaluation otherwise, as in consider(): `results` is reused across blocks
+          r.evaluation =
+              r.status == Swap_status::valid ? copies.local().evaluate(q) : Swap_evaluation();
+          r.vertices = q.vertices;
+        },
+        512);
   }
 
   void run_sweeps() {
@@ -327,13 +408,15 @@ template <class NamedParameters> auto flip_callback(const NamedParameters& np) {
 
 // Algorithm 1 on `adaptor` with the flip order, swap limit and callback of `np`: the common body
 // of the public flippers.
-template <class Adaptor, class Criterion, class NamedParameters>
+template <class ConcurrencyTag = Sequential_tag, class Adaptor, class Criterion,
+          class NamedParameters>
 Flip_statistics optimize_with_adaptor(Adaptor& adaptor, Criterion& criterion,
                                       const NamedParameters& np) {
+  check_concurrency_tag<ConcurrencyTag>();
   const Flip_options<NamedParameters> options(np);
   auto callback = flip_callback(np);
-  Swap_optimizer<Adaptor, Criterion, decltype(callback)> optimizer(adaptor, criterion, callback,
-                                                                   options.maximum_swaps);
+  Swap_optimizer<Adaptor, Criterion, decltype(callback), ConcurrencyTag> optimizer(
+      adaptor, criterion, callback, options.maximum_swaps);
   return optimizer.run(options.order);
 }
 

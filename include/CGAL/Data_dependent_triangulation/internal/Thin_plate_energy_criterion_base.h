@@ -36,6 +36,10 @@ template <template <class> class SplineTraits, class K, class Compare, class Poi
           class ValueMap, class GradientMap>
 class Thin_plate_energy_criterion_base {
 public:
+  /// evaluate() may run on copies in several threads (optimize_triangulation_2 with
+  /// Parallel_tag): it reads the maps and counts in its own copy of the predicate.
+  static constexpr bool is_concurrently_evaluable = true;
+
   Thin_plate_energy_criterion_base(ValueMap values, GradientMap gradients)
       : values_(values), gradients_(gradients) {}
 
@@ -57,6 +61,11 @@ public:
     return compare_.number_of_interval_stage_decisions();
   }
   std::size_t number_of_comparisons() const { return compare_.number_of_calls(); }
+  void reset_statistics() { compare_.reset_statistics(); }
+  /// Adds the counts of `other` (a copy that evaluated in another thread).
+  void add_statistics(const Thin_plate_energy_criterion_base& other) {
+    compare_.add_statistics(other.compare_.statistics());
+  }
 
 private:
   template <class VertexHandle, class Point>
