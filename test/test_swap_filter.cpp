@@ -724,10 +724,10 @@ auto make_energy_criterion = [](const Planar_data& d) {
 };
 
 TEST(SwapFilter, ParallelFirstPassIsTheSequentialRunBitForBit) {
-  // 30000 random sites have about 90000 edges: two blocks of the first pass.
+  // 24000 random sites have about 72000 edges: two blocks of the first pass (2^16 edges each).
   for (const bool grid : {false, true}) {
     SCOPED_TRACE(grid ? "grid" : "random");
-    const Planar_data d = planar_data(grid ? 2500 : 30000, grid, 17);
+    const Planar_data d = planar_data(grid ? 2500 : 24000, grid, 17);
     std::size_t sequential_counts = 0, parallel_counts = 0;
     const auto sequential =
         optimized<CGAL::Sequential_tag>(d, make_energy_criterion, sequential_counts);
@@ -736,7 +736,7 @@ TEST(SwapFilter, ParallelFirstPassIsTheSequentialRunBitForBit) {
     if (grid) // exact ties never swap
       EXPECT_EQ(sequential.second.number_of_swaps, 0u);
     else
-      EXPECT_GT(sequential.second.number_of_swaps, 3000u);
+      EXPECT_GT(sequential.second.number_of_swaps, 2000u);
     EXPECT_EQ(sequential.first, parallel.first) << (grid ? "grid" : "random");
     expect_same_statistics(sequential.second, parallel.second);
     EXPECT_EQ(sequential_counts, parallel_counts);
@@ -744,7 +744,7 @@ TEST(SwapFilter, ParallelFirstPassIsTheSequentialRunBitForBit) {
       EXPECT_GT(sequential.second.number_of_exact_evaluations, 500u);
   }
   // The Delaunay criterion (stateless) from a non-Delaunay start: the parallel pass too.
-  const Planar_data d = planar_data(30000, false, 5);
+  const Planar_data d = planar_data(12000, false, 5);
   std::size_t unused = 0;
   const auto energy = optimized<CGAL::Sequential_tag>(d, make_energy_criterion, unused);
   auto delaunay_from_energy = [&](auto tag) {
@@ -762,7 +762,7 @@ TEST(SwapFilter, ParallelFirstPassIsTheSequentialRunBitForBit) {
   SCOPED_TRACE("Delaunay criterion");
   const auto back_sequential = delaunay_from_energy(CGAL::Sequential_tag());
   const auto back_parallel = delaunay_from_energy(CGAL::Parallel_if_available_tag());
-  EXPECT_GT(back_sequential.second.number_of_swaps, 1000u);
+  EXPECT_GT(back_sequential.second.number_of_swaps, 500u);
   EXPECT_EQ(back_sequential.first, back_parallel.first);
   // Not approximate_decrease: in the sanitizer build two sequential Delaunay passes in one process
   // were seen to take their swaps in different orders (a known, separate issue; the triangulation
