@@ -1158,11 +1158,6 @@ DDT::Gradient_estimation_status tangent_plane_gradients(const Mesh& mesh, const 
   return status;
 }
 
-double planar_energy(const Planar_triangulation& tr, const Sites& sites,
-                     const std::vector<Vector_2>& gradients) {
-  return planar_energy_value(tr, sites, gradients).reported;
-}
-
 Energy_value planar_energy_value(const Planar_triangulation& tr, const Sites& sites,
                                  const std::vector<Vector_2>& gradients) {
   const CGAL::Interval_nt<> e = Planar_interpolant(tr, Planar_row_map<double>{&sites.values},

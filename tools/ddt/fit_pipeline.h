@@ -255,10 +255,8 @@ struct Energy_value {
   int to_input_exponent = 0;
 };
 
-/// The thin-plate energy of the planar spline on `tr` (gradients by row).
-double planar_energy(const Planar_triangulation& tr, const Sites& sites,
-                     const std::vector<Vector_2>& gradients);
-/// The same energy with its certified enclosure.
+/// The thin-plate energy of the planar spline on `tr` (gradients by row), with its certified
+/// enclosure.
 Energy_value planar_energy_value(const Planar_triangulation& tr, const Sites& sites,
                                  const std::vector<Vector_2>& gradients);
 /// The thin-plate energy of the spline of scalar data on the mesh (gradients by row).

@@ -174,12 +174,6 @@ inline double energy_midpoint(const Interval_nt_advanced& total) {
   return total.inf() + (total.sup() - total.inf()) / 2;
 }
 
-/// The midpoint of `certified_energy_enclosure`.
-template <class ConcurrencyTag = Sequential_tag, class Approximate, class Exact>
-double certified_energy_sum(std::size_t n, const Approximate& approximate, const Exact& exact) {
-  return energy_midpoint(certified_energy_enclosure<ConcurrencyTag>(n, approximate, exact));
-}
-
 } // namespace internal
 } // namespace Data_dependent_triangulation
 } // namespace CGAL

@@ -20,6 +20,7 @@
 #include <CGAL/Data_dependent_triangulation/Swap_configuration.h>
 #include <CGAL/Data_dependent_triangulation/internal/Concurrency.h>
 #include <CGAL/Data_dependent_triangulation/parameters.h>
+#include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/assertions.h>
@@ -335,6 +336,9 @@ private:
     for_each_index<Parallel_tag>(
         0, block.size(),
         [&](std::size_t i) {
+          // the caller's round-to-nearest, whatever mode the worker thread was left in: the
+          // double stage and the approximate decrease assume it
+          Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
           Configuration q;
           First_evaluation& r = results[i];
           r.status = m_.configuration(block[i], q, outer);
