@@ -41,6 +41,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <iterator>
 #include <map>
 #include <set>
@@ -513,7 +515,7 @@ TEST(Flipper_2, deterministic_across_kernels_and_construction_orders) {
   typedef Planar_types<Epick> T;
   auto t1 = T::delaunay(d);
   auto c1 = T::energy_criterion(d);
-  DDT::optimize_triangulation_2(t1, c1);
+  const DDT::Flip_statistics s1 = DDT::optimize_triangulation_2(t1, c1);
   // Same triangulation built in the reverse order (another history of the data structure).
   Planar_data reversed = d;
   std::reverse(reversed.points.begin(), reversed.points.end());
@@ -521,7 +523,20 @@ TEST(Flipper_2, deterministic_across_kernels_and_construction_orders) {
   std::reverse(reversed.g.begin(), reversed.g.end());
   auto t2 = T::delaunay(reversed);
   auto c2 = T::energy_criterion(reversed);
-  DDT::optimize_triangulation_2(t2, c2);
+  const DDT::Flip_statistics s2 = DDT::optimize_triangulation_2(t2, c2);
+  // The same swaps in the same order, each evaluated from the same side of its edge: the sums in
+  // double and the certified (interval) sums are the same bit for bit.
+  ASSERT_GT(s1.number_of_swaps, 20u);
+  EXPECT_EQ(s1.number_of_swaps, s2.number_of_swaps);
+  EXPECT_EQ(s1.number_of_evaluations, s2.number_of_evaluations);
+  const auto bits = [](double x) {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
+  EXPECT_EQ(bits(s1.approximate_decrease), bits(s2.approximate_decrease));
+  EXPECT_EQ(bits(s1.certified_decrease_lower), bits(s2.certified_decrease_lower));
+  EXPECT_EQ(bits(s1.certified_decrease_upper), bits(s2.certified_decrease_upper));
   Triangle_set mapped;
   const std::size_t n = d.points.size();
   for (auto tri : triangles(t2)) {

@@ -639,7 +639,8 @@ TEST(SwapFilter, CertifiedDecreaseOfAnOptimizationContainsTheExactDecrease) {
 
 // -------------------------------------------------------------------------------------------------
 // optimize_triangulation_2 with Parallel_tag: the first evaluation of every edge on all cores must
-// give the sequential run bit for bit (triangles, statistics, the criterion's counters).
+// give the sequential run bit for bit (triangles, statistics, the criterion's counters), also when
+// the triangulation was built in another order.
 
 typedef std::vector<std::array<std::size_t, 3>> Triangle_set;
 Triangle_set triangles_of(const Triangulation& t) {
@@ -706,8 +707,11 @@ std::size_t criterion_comparisons(const DDT::Delaunay_criterion_2<Epick>&) { ret
 
 template <class Tag, class MakeCriterion>
 std::pair<Triangle_set, DDT::Flip_statistics>
-optimized(const Planar_data& d, const MakeCriterion& make_criterion, std::size_t& comparisons) {
-  const Delaunay dt(d.sites.begin(), d.sites.end());
+optimized(const Planar_data& d, const MakeCriterion& make_criterion, std::size_t& comparisons,
+          bool reversed_insertion = false) {
+  // Reversed: another history, hence storage, of the same triangulation.
+  const Delaunay dt = reversed_insertion ? Delaunay(d.sites.rbegin(), d.sites.rend())
+                                         : Delaunay(d.sites.begin(), d.sites.end());
   Triangulation t(dt);
   auto criterion = make_criterion(d);
   const DDT::Flip_statistics stats = DDT::optimize_triangulation_2<Tag>(t, criterion);
@@ -732,7 +736,7 @@ TEST(SwapFilter, ParallelFirstPassIsTheSequentialRunBitForBit) {
     const auto sequential =
         optimized<CGAL::Sequential_tag>(d, make_energy_criterion, sequential_counts);
     const auto parallel =
-        optimized<CGAL::Parallel_if_available_tag>(d, make_energy_criterion, parallel_counts);
+        optimized<CGAL::Parallel_if_available_tag>(d, make_energy_criterion, parallel_counts, true);
     if (grid) // exact ties never swap
       EXPECT_EQ(sequential.second.number_of_swaps, 0u);
     else
@@ -764,14 +768,7 @@ TEST(SwapFilter, ParallelFirstPassIsTheSequentialRunBitForBit) {
   const auto back_parallel = delaunay_from_energy(CGAL::Parallel_if_available_tag());
   EXPECT_GT(back_sequential.second.number_of_swaps, 500u);
   EXPECT_EQ(back_sequential.first, back_parallel.first);
-  // Not approximate_decrease: in the sanitizer build two sequential Delaunay passes in one process
-  // were seen to take their swaps in different orders (a known, separate issue; the triangulation
-  // is unique and the counts agree), which changes that sum.
-  EXPECT_EQ(back_sequential.second.number_of_swaps, back_parallel.second.number_of_swaps);
-  EXPECT_EQ(back_sequential.second.number_of_evaluations,
-            back_parallel.second.number_of_evaluations);
-  EXPECT_EQ(back_sequential.second.number_of_invalid_candidates,
-            back_parallel.second.number_of_invalid_candidates);
+  expect_same_statistics(back_sequential.second, back_parallel.second);
   const Delaunay dt(d.sites.begin(), d.sites.end());
   EXPECT_EQ(back_sequential.first, triangles_of(Triangulation(dt)));
   EXPECT_NE(energy.first, back_sequential.first);

@@ -54,9 +54,9 @@ Do not pass a `Delaunay_triangulation_2` (swaps would break its invariant; this 
 compile time): copy it into a `Triangulation_2` first (`Triangulation_2<Gt, Tds> t(dt);`).
 
 Concurrency: with `CGAL::Parallel_tag` (oneTBB) the first evaluation of every edge, the bulk of the
-work, runs on all cores for criteria that declare `is_concurrently_evaluable` (none of the
-package's criteria opts in for now; each thread evaluates with its own copy of the
-criterion, whose counters are added back to `criterion`); the swaps stay sequential. The result, the
+work, runs on all cores for criteria that declare `is_concurrently_evaluable` (the package's
+thin-plate energy criteria and `Delaunay_criterion_2`; each thread evaluates with its own copy of
+the criterion, whose counters are added back to `criterion`); the swaps stay sequential. The result, the
 statistics and the criterion's counters are those of the sequential run. Sweeps
 (`Flip_order::sweep`) and other criteria run sequentially.
 

@@ -27,9 +27,7 @@ A model of `SwapCriterion`, independent of the data; the baseline of the data-de
 template <class Gt> class Delaunay_criterion_2 {
 public:
   /// Evaluates concurrently (no state but the traits; see `optimize_triangulation_2`).
-  // false until the parallel first pass gives the sequential statistics on every input: on 24000
-  // random sites its certified decrease differed (issue 12)
-  static constexpr bool is_concurrently_evaluable = false;
+  static constexpr bool is_concurrently_evaluable = true;
   /// Nothing to count.
   void reset_statistics() {}
   /// Nothing to count.

@@ -66,9 +66,14 @@ public:
     return third(e) == c && third(opposite(e, g_)) == d;
   }
 
+  // The configuration of the edge seen from the halfedge whose source comes before its target
+  // (less): the same for both halfedges, so that a criterion's answer, and its rounding, depend on
+  // the edge only.
   Swap_status configuration(Edge h, Configuration& q, bool outer) const {
     if (is_border_edge(h, g_) || get(ecm_, edge(h, g_)))
       return Swap_status::not_a_candidate;
+    if (less(target(h, g_), source(h, g_)))
+      h = opposite(h, g_);
     const Edge o = opposite(h, g_);
     const Vertex_handle a = source(h, g_), b = target(h, g_), c = third(h), d = third(o);
     if (c == d || halfedge(c, d, g_).second)

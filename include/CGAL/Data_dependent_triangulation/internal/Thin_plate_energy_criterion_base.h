@@ -38,9 +38,7 @@ class Thin_plate_energy_criterion_base {
 public:
   /// evaluate() may run on copies in several threads (optimize_triangulation_2 with
   /// Parallel_tag): it reads the maps and counts in its own copy of the predicate.
-  // false until the parallel first pass gives the sequential statistics on every input: on 24000
-  // random sites its certified decrease differed (issue 12)
-  static constexpr bool is_concurrently_evaluable = false;
+  static constexpr bool is_concurrently_evaluable = true;
 
   Thin_plate_energy_criterion_base(ValueMap values, GradientMap gradients)
       : values_(values), gradients_(gradients) {}

@@ -116,16 +116,23 @@ public:
     return true;
   }
 
+  // The configuration of the edge seen from the side where a comes before b (less): the same for
+  // both faces of the edge, so that a criterion's answer, and its rounding, depend on the edge and
+  // not on which face of it the triangulation's storage lists first.
   Swap_status configuration(const Edge& e, Configuration& q, bool outer) const {
-    const Face_handle f = e.first;
-    const int i = e.second;
-    const Face_handle n = f->neighbor(i);
+    Face_handle f = e.first;
+    int i = e.second;
+    Face_handle n = f->neighbor(i);
     if (tr_.is_infinite(f) || tr_.is_infinite(n))
       return Swap_status::not_a_candidate;
     if constexpr (Has_constrained_edges<Triangulation>::value)
       if (tr_.is_constrained(e))
         return Swap_status::not_a_candidate;
-    const int j = tr_.mirror_index(f, i);
+    int j = tr_.mirror_index(f, i);
+    if (less(f->vertex(Triangulation::cw(i)), f->vertex(Triangulation::ccw(i)))) {
+      std::swap(f, n);
+      std::swap(i, j);
+    }
     const Vertex_handle a = f->vertex(Triangulation::ccw(i)), b = f->vertex(Triangulation::cw(i));
     const Vertex_handle c = f->vertex(i), d = n->vertex(j);
     q.vertices = {{a, b, c, d}};
