@@ -28,6 +28,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <map>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -242,6 +243,120 @@ TEST(GradientNeighbourhoods, NumberOfNeighboursAndSmallInputs) {
               DDT::parameters::neighbour_search(DDT::Neighbour_search::delaunay_edges, np));
         }));
   }
+}
+
+// ------------------------------------------------------------------------------------------------
+// The minimum-curvature network built from the faces, with run-based vertex numbers
+
+// A triangulation whose storage has holes and reused slots (400 vertices removed, then 300
+// others inserted): its vertices make many runs of consecutive slots.
+Delaunay triangulation_with_reused_slots(Sites& s) {
+  s = random_sites(1200, 31);
+  Delaunay dt(s.points.begin(), s.points.end());
+  std::vector<Delaunay::Vertex_handle> removed;
+  for (auto v : dt.finite_vertex_handles())
+    if (v->info() % 3 == 0)
+      removed.push_back(v);
+  for (auto v : removed)
+    dt.remove(v);
+  Portable_rng rng(32);
+  for (int i = 0; i < 300; ++i) {
+    s.add(rng.uniform(0, 1), rng.uniform(0, 1));
+    dt.insert(s.points.back().first)->info() = s.points.back().second;
+  }
+  return dt;
+}
+
+TEST(MinimumCurvatureNetwork, VertexNumbersAreTheIterationOrderWhateverTheStorage) {
+  Sites s;
+  const Delaunay dt = triangulation_with_reused_slots(s);
+  const DDT::internal::Indexed_vertices<Delaunay> data(dt, Value_map<Delaunay>{&s.values});
+  ASSERT_EQ(data.size(), dt.number_of_vertices());
+  std::size_t k = 0, gaps = 0;
+  const char* previous = nullptr;
+  for (auto v : dt.finite_vertex_handles()) {
+    EXPECT_EQ(data.index.at(v), k++);
+    const char* address = reinterpret_cast<const char*>(&*v);
+    gaps += (previous != nullptr && address != previous + sizeof(*v)) ? 1 : 0;
+    previous = address;
+  }
+  // Not a vacuous check: the 100 slots freed and not reused break the vertices into many runs.
+  EXPECT_GT(gaps, 50u);
+}
+
+// Nielson's iteration written plainly (circulators, a std::map of vertex numbers): the reference
+// the estimator's network (faces, 32-bit numbers, matrices in the parallel pass) must reproduce.
+template <class Triangulation>
+std::vector<K::Vector_2> plain_minimum_curvature(const Triangulation& tr, const Sites& s) {
+  std::vector<typename Triangulation::Vertex_handle> vertices;
+  std::map<typename Triangulation::Vertex_handle, std::size_t> number;
+  for (auto v : tr.finite_vertex_handles()) {
+    number.emplace(v, vertices.size());
+    vertices.push_back(v);
+  }
+  const std::size_t n = vertices.size();
+  std::vector<std::vector<std::size_t>> neighbours(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto c = tr.incident_vertices(vertices[i]), done = c;
+    do
+      if (!tr.is_infinite(c))
+        neighbours[i].push_back(number.at(c));
+    while (++c != done);
+    std::sort(neighbours[i].begin(), neighbours[i].end());
+  }
+  const auto x = [&](std::size_t i) { return vertices[i]->point().x(); };
+  const auto y = [&](std::size_t i) { return vertices[i]->point().y(); };
+  const auto f = [&](std::size_t i) { return s.values[vertices[i]->info()]; };
+  std::vector<double> g(2 * n, 0.0);
+  for (int sweep = 0; sweep < 400; ++sweep) {
+    double error = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      double q0 = 0, q1 = 0, q2 = 0, s0 = 0, s1 = 0;
+      for (std::size_t j : neighbours[i]) {
+        const double ex = x(j) - x(i), ey = y(j) - y(i);
+        const double l = std::sqrt(ex * ex + ey * ey), l3 = l * l * l;
+        q0 += 4 * ex * ex / l3;
+        q1 += 4 * ex * ey / l3;
+        q2 += 4 * ey * ey / l3;
+        const double t = (6 * (f(j) - f(i)) - 2 * (ex * g[2 * j] + ey * g[2 * j + 1])) / l3;
+        s0 += t * ex;
+        s1 += t * ey;
+      }
+      const double det = q0 * q2 - q1 * q1;
+      const double r0 = (q2 * s0 - q1 * s1) / det, r1 = (-q1 * s0 + q0 * s1) / det;
+      error = std::max(error, std::max(std::abs(g[2 * i] - r0), std::abs(g[2 * i + 1] - r1)) /
+                                  std::max(1.0, std::max(std::abs(r0), std::abs(r1))));
+      g[2 * i] = r0;
+      g[2 * i + 1] = r1;
+    }
+    if (error < 1e-6)
+      break;
+  }
+  std::vector<K::Vector_2> by_row(s.values.size(), K::Vector_2(-99, -99));
+  for (std::size_t i = 0; i < n; ++i)
+    by_row[vertices[i]->info()] = K::Vector_2(g[2 * i], g[2 * i + 1]);
+  return by_row;
+}
+
+TEST(MinimumCurvatureNetwork, EstimatorEqualsThePlainIterationBitForBit) {
+  const auto minimum_curvature = [](const auto& t, auto v, auto g) {
+    return DDT::estimate_gradients_minimum_curvature(t, v, g);
+  };
+  std::vector<std::pair<Sites, Delaunay>> cases;
+  for (const Sites& s : {random_sites(1500, 3), grid_sites(30, 0.1), cocircular_sites()})
+    cases.emplace_back(s, triangulate<Delaunay>(s));
+  Sites reused;
+  Delaunay scattered = triangulation_with_reused_slots(reused);
+  cases.emplace_back(reused, std::move(scattered));
+  for (const auto& [s, dt] : cases) {
+    const Estimate<Delaunay> e = estimate(dt, s, minimum_curvature);
+    EXPECT_EQ(e.status, Gradient_estimation_status::ok);
+    expect_identical(e, Estimate<Delaunay>{plain_minimum_curvature(dt, s), e.status});
+  }
+  const Sites s = random_sites(800, 33); // not Delaunay: other neighbourhoods, other hull
+  const Plain_triangulation t = triangulate<Plain_triangulation>(s);
+  const Estimate<Plain_triangulation> e = estimate(t, s, minimum_curvature);
+  expect_identical(e, Estimate<Plain_triangulation>{plain_minimum_curvature(t, s), e.status});
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -5,6 +5,7 @@
 #define CGAL_DATA_DEPENDENT_TRIANGULATION_ESTIMATE_GRADIENTS_MINIMUM_CURVATURE_H
 
 #include <CGAL/Data_dependent_triangulation/Gradient_estimation.h>
+#include <CGAL/Data_dependent_triangulation/internal/Concurrency.h>
 #include <CGAL/Data_dependent_triangulation/internal/Concurrent_status_reduction.h>
 #include <CGAL/Data_dependent_triangulation/internal/Gradient_estimation_helpers.h>
 #include <CGAL/Named_function_parameters.h>
@@ -15,69 +16,103 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
 namespace Data_dependent_triangulation {
 namespace internal {
 
-/// A directed edge (i, j) of the network with the terms a sweep needs, computed once: the sweeps
-/// then stream through memory in vertex order instead of circulating in the triangulation.
-struct Curvature_edge {
-  double ex, ey; // p_j - p_i
-  double l3;     // |p_j - p_i|^3
-  double df6;    // 6 (f_j - f_i)
-  std::size_t j;
-};
-
-/// The edges of vertex i are `edges[begin[i] .. begin[i + 1])`, by increasing j.
+/// The directed edges (i, j) of the network, computed once, so that the sweeps stream through
+/// memory in vertex order instead of circulating in the triangulation: the edges of vertex i are
+/// `j[e]` for e in `[begin[i], begin[i + 1])`, by increasing j, with `l3[e]` = |p_j - p_i|^3;
+/// `q[i]` holds the sums over them of 4 e e^T / L^3 (xx, xy, yy), the matrix of vertex i's 2x2
+/// system, which does not change between sweeps. 12 bytes an edge: the sweeps recompute
+/// p_j - p_i and 6 (f_j - f_i) (there are few sweeps, and the network is the estimator's largest
+/// piece of memory; 32 bytes an edge with those terms stored took longer, for the first touch of
+/// its pages). Not value-initialized (every slot is written).
 struct Curvature_network {
   std::vector<std::size_t> begin;
-  std::vector<Curvature_edge> edges;
+  std::unique_ptr<std::uint32_t[]> j;
+  std::unique_ptr<double[]> l3;
+  std::unique_ptr<std::array<double, 3>[]> q;
 };
 
-/// The finite neighbours of vertex i, by increasing number.
-template <class Triangulation>
-void sorted_neighbours(const Triangulation& tr, const Indexed_vertices<Triangulation>& data,
-                       std::size_t i, std::vector<std::size_t>& neighbours) {
-  neighbours.clear();
-  auto vc = tr.incident_vertices(data.vertices[i]), done = vc;
-  do {
-    if (!tr.is_infinite(vc))
-      neighbours.push_back(data.index.at(vc));
-  } while (++vc != done);
-  std::sort(neighbours.begin(), neighbours.end());
+constexpr std::uint32_t no_vertex = UINT32_MAX; // the infinite vertex
+
+/// The numbers of the vertices of every face, finite or not, counter-clockwise (numbered in
+/// parallel with ConcurrencyTag); `degree[i + 1]` counts the directed edges i -> j between finite
+/// vertices that have a face on their left, where j follows i counter-clockwise: every directed
+/// edge has exactly one, so this is the number of finite neighbours of i.
+template <class ConcurrencyTag, class Triangulation>
+std::vector<std::array<std::uint32_t, 3>>
+numbered_faces(const Triangulation& tr, const Indexed_vertices<Triangulation>& data,
+               std::vector<std::size_t>& degree) {
+  std::vector<typename Triangulation::Face_handle> handles;
+  handles.reserve(tr.tds().number_of_faces());
+  for (auto f : tr.all_face_handles())
+    handles.push_back(f);
+  std::vector<std::array<std::uint32_t, 3>> faces(handles.size());
+  for_each_index<ConcurrencyTag>(
+      0, handles.size(),
+      [&](std::size_t i) {
+        for (int k = 0; k < 3; ++k) {
+          const auto v = handles[i]->vertex(k);
+          faces[i][k] = tr.is_infinite(v) ? no_vertex : std::uint32_t(data.index.at(v));
+        }
+      },
+      4096);
+  degree.assign(data.size() + 1, 0);
+  for (const auto& f : faces)
+    for (int k = 0; k < 3; ++k)
+      if (f[k] != no_vertex && f[(k + 1) % 3] != no_vertex)
+        ++degree[f[k] + 1];
+  return faces;
 }
 
-/// Two passes over the vertices (degrees, then edges), each in parallel with ConcurrencyTag.
+/// One pass over the faces (no circulation around the vertices) gives every vertex its finite
+/// neighbours; each vertex then sorts them and computes its edge terms and its matrix, in
+/// parallel with ConcurrencyTag.
 template <class ConcurrencyTag, class Triangulation>
 Curvature_network curvature_network(const Triangulation& tr,
                                     const Indexed_vertices<Triangulation>& data) {
   const std::size_t n = data.size();
   Curvature_network network;
-  network.begin.assign(n + 1, 0);
+  {
+    const std::vector<std::array<std::uint32_t, 3>> faces =
+        numbered_faces<ConcurrencyTag>(tr, data, network.begin);
+    // Prefix sums give the ends of the rows; each row is filled from its end, which leaves the
+    // beginnings of the rows in place of the ends (shifted by one slot).
+    for (std::size_t i = 0; i < n; ++i)
+      network.begin[i + 1] += network.begin[i];
+    const std::size_t total = network.begin[n];
+    network.j.reset(new std::uint32_t[total]);
+    std::size_t* end = network.begin.data() + 1;
+    for (const auto& f : faces)
+      for (int k = 0; k < 3; ++k)
+        if (f[k] != no_vertex && f[(k + 1) % 3] != no_vertex)
+          network.j[--end[f[k]]] = f[(k + 1) % 3];
+    std::copy(network.begin.begin() + 1, network.begin.end(), network.begin.begin());
+    network.begin[n] = total;
+  }
+  network.l3.reset(new double[network.begin[n]]);
+  network.q.reset(new std::array<double, 3>[n]);
   reduce_status_over_blocks<ConcurrencyTag>(n, 1024, [&](std::size_t b, std::size_t e) {
-    std::vector<std::size_t> neighbours;
     for (std::size_t i = b; i < e; ++i) {
-      sorted_neighbours(tr, data, i, neighbours);
-      network.begin[i + 1] = neighbours.size();
-    }
-    return Gradient_estimation_status::ok;
-  });
-  for (std::size_t i = 0; i < n; ++i)
-    network.begin[i + 1] += network.begin[i];
-  network.edges.resize(network.begin[n]);
-  reduce_status_over_blocks<ConcurrencyTag>(n, 1024, [&](std::size_t b, std::size_t e) {
-    std::vector<std::size_t> neighbours;
-    for (std::size_t i = b; i < e; ++i) {
-      sorted_neighbours(tr, data, i, neighbours);
-      Curvature_edge* edge = network.edges.data() + network.begin[i];
-      for (std::size_t j : neighbours) {
+      std::sort(network.j.get() + network.begin[i], network.j.get() + network.begin[i + 1]);
+      std::array<double, 3> q = {{0, 0, 0}};
+      for (std::size_t e = network.begin[i]; e < network.begin[i + 1]; ++e) {
+        const std::size_t j = network.j[e];
         const double ex = data.points[j][0] - data.points[i][0];
         const double ey = data.points[j][1] - data.points[i][1];
         const double l = std::sqrt(ex * ex + ey * ey), l3 = l * l * l;
-        *edge++ = {ex, ey, l3, 6 * (data.values[j] - data.values[i]), j};
+        network.l3[e] = l3;
+        q[0] += 4 * ex * ex / l3;
+        q[1] += 4 * ex * ey / l3;
+        q[2] += 4 * ey * ey / l3;
       }
+      network.q[i] = q;
     }
     return Gradient_estimation_status::ok;
   });
@@ -106,7 +141,7 @@ curvature), so linear data are reproduced exactly (tested).
 
 Deterministic: vertices are swept in iteration order, each vertex's neighbours are summed in that
 order. Computed in double precision. The edge terms are computed once before the sweeps (about
-40 bytes per directed edge), so that a sweep streams through memory.
+12 bytes per directed edge), so that a sweep streams through memory.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` (needs oneTBB) or
         `CGAL::Parallel_if_available_tag`: the setup (edge terms) runs in parallel; the
@@ -155,29 +190,26 @@ Gradient_estimation_status estimate_gradients_minimum_curvature(
     write();
     return Gradient_estimation_status::too_few_neighbours;
   }
+  CGAL_precondition(n < std::size_t(internal::no_vertex)); // 32-bit vertex numbers
   const internal::Curvature_network network = internal::curvature_network<ConcurrencyTag>(tr, data);
-  const std::vector<internal::Curvature_edge>& edges = network.edges;
-  // The matrix of each vertex's 2x2 system does not change between sweeps.
-  std::vector<std::array<double, 3>> q(n, {{0, 0, 0}});
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t e = network.begin[i]; e < network.begin[i + 1]; ++e) {
-      const internal::Curvature_edge& edge = edges[e];
-      q[i][0] += 4 * edge.ex * edge.ex / edge.l3;
-      q[i][1] += 4 * edge.ex * edge.ey / edge.l3;
-      q[i][2] += 4 * edge.ey * edge.ey / edge.l3;
-    }
+  const std::uint32_t* neighbour = network.j.get();
+  const double* l3 = network.l3.get();
+  const std::array<double, 3>* q = network.q.get();
+  const std::vector<std::array<double, 2>>& p = data.points;
+  const std::vector<double>& f = data.values;
   for (std::size_t iteration = 0; iteration < max_iterations; ++iteration) {
     double error = 0;
     for (std::size_t i = 0; i < n; ++i) {
       double s0 = 0, s1 = 0;
       for (std::size_t e = network.begin[i]; e < network.begin[i + 1]; ++e) {
-        const internal::Curvature_edge& edge = edges[e];
-        const std::size_t j = edge.j;
+        const std::size_t j = neighbour[e];
+        const double ex = p[j][0] - p[i][0], ey = p[j][1] - p[i][1];
         // d/dg_i of the edge's integral of h''^2 = 0 gives
         // sum 4 e e^T / L^3 g_i = sum (6 (f_j - f_i) - 2 e . g_j) e / L^3.
-        const double t = (edge.df6 - 2 * (edge.ex * y[2 * j] + edge.ey * y[2 * j + 1])) / edge.l3;
-        s0 += t * edge.ex;
-        s1 += t * edge.ey;
+        const double df6 = 6 * (f[j] - f[i]);
+        const double t = (df6 - 2 * (ex * y[2 * j] + ey * y[2 * j + 1])) / l3[e];
+        s0 += t * ex;
+        s1 += t * ey;
       }
       const double det = q[i][0] * q[i][2] - q[i][1] * q[i][1];
       const double r0 = (q[i][2] * s0 - q[i][1] * s1) / det;

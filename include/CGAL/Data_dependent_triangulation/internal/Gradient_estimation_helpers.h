@@ -14,12 +14,14 @@
 #include <CGAL/number_utils.h>
 
 #include <Eigen/Dense>
+#include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <utility>
 #include <vector>
 
@@ -32,42 +34,54 @@ template <class Point> std::array<double, 2> planar_coordinates(const Point& p) 
   return {{CGAL::to_double(p.x()), CGAL::to_double(p.y())}};
 }
 
-/// Maps vertex handles to their numbers: open addressing on the handle's address, which is only
-/// hashed, never ordered, so the numbering (and every result) stays the iteration order. A
-/// `std::map` cost a cache miss per tree level, a large part of the estimators' time at 10^6
-/// vertices.
+/// Maps vertex handles to their numbers 0, 1, 2, ... in the order they were added. A CGAL
+/// triangulation keeps its vertices in blocks of consecutive slots (Compact_container) and
+/// iterates over them slot by slot, so added in iteration order they form few runs of consecutive
+/// addresses (about 350 for 10^6 vertices): a lookup is a binary search among the runs, which stay
+/// in cache, then an offset. The hash table used before cost a cache miss a lookup, most of the
+/// time of building the minimum-curvature network at 10^6 vertices. Addresses are only compared
+/// to find a run, never used to order anything, so every result stays in the iteration order.
+/// Any other storage is correct too (at worst a run a vertex: a binary search among all).
 template <class Handle> class Vertex_index_map {
-  std::vector<std::pair<const void*, std::size_t>> slots_;
-  std::size_t mask_ = 0;
+  struct Run {
+    std::uintptr_t begin, end; // addresses [begin, end), a slot apart
+    std::size_t first;         // the number of the vertex at begin
+  };
+  static constexpr std::uintptr_t slot = sizeof(*std::declval<Handle>());
+  std::vector<Run> runs_;
+  std::size_t size_ = 0;
+  bool sorted_ = true;
 
-  std::size_t slot_of(const void* key) const {
-    const std::uint64_t a = std::uint64_t(reinterpret_cast<std::uintptr_t>(key));
-    return std::size_t((a >> 4) * 0x9E3779B97F4A7C15ull >> 20) & mask_;
-  }
+  static std::uintptr_t address(Handle h) { return reinterpret_cast<std::uintptr_t>(&*h); }
 
 public:
-  explicit Vertex_index_map(std::size_t expected = 0) { reserve(expected); }
-  void reserve(std::size_t expected) {
-    std::size_t capacity = 16;
-    while (capacity < 2 * expected)
-      capacity *= 2;
-    slots_.assign(capacity, {nullptr, 0});
-    mask_ = capacity - 1;
-  }
-  void emplace(Handle h, std::size_t index) {
-    std::size_t s = slot_of(&*h);
-    while (slots_[s].first != nullptr)
-      s = (s + 1) & mask_;
-    slots_[s] = {&*h, index};
-  }
-  /// \pre `h` was emplaced.
-  std::size_t at(Handle h) const {
-    std::size_t s = slot_of(&*h);
-    while (slots_[s].first != &*h) {
-      CGAL_precondition(slots_[s].first != nullptr);
-      s = (s + 1) & mask_;
+  /// Gives h the next number.
+  void push_back(Handle h) {
+    const std::uintptr_t a = address(h);
+    if (!runs_.empty() && runs_.back().end == a) {
+      runs_.back().end += slot;
+    } else {
+      sorted_ = sorted_ && (runs_.empty() || runs_.back().end <= a);
+      runs_.push_back({a, a + slot, size_});
     }
-    return slots_[s].second;
+    ++size_;
+  }
+  /// To be called once after the last push_back, before the first at().
+  void finish() {
+    if (!sorted_)
+      std::sort(runs_.begin(), runs_.end(),
+                [](const Run& x, const Run& y) { return x.begin < y.begin; });
+    sorted_ = true;
+  }
+  std::size_t size() const { return size_; }
+  /// \pre `h` was added, and finish() called since.
+  std::size_t at(Handle h) const {
+    CGAL_precondition(sorted_);
+    const std::uintptr_t a = address(h);
+    const auto run = std::upper_bound(runs_.begin(), runs_.end(), a,
+                                      [](std::uintptr_t x, const Run& r) { return x < r.begin; });
+    CGAL_precondition(run != runs_.begin() && a < std::prev(run)->end);
+    return std::prev(run)->first + (a - std::prev(run)->begin) / slot;
   }
 };
 
@@ -78,28 +92,27 @@ template <class Triangulation> struct Indexed_vertices {
   // vertex k of the triangulation's iteration order; empty unless asked for (the caller then
   // walks the finite vertices in that order itself)
   std::vector<Vertex_handle> vertices;
-  // lookup only (the order comes from `vertices`); empty unless asked for: at two slots a vertex
-  // or more it is the largest piece of this structure
+  // lookup only (the order comes from `vertices`); empty unless asked for
   Vertex_index_map<Vertex_handle> index;
   std::vector<std::array<double, 2>> points;
   std::vector<double> values;
 
   template <class ValueMap>
   Indexed_vertices(const Triangulation& tr, const ValueMap& value_map, bool with_index = true,
-                   bool with_handles = true)
-      : index(with_index ? tr.number_of_vertices() : 0) {
+                   bool with_handles = true) {
     if (with_handles)
       vertices.reserve(tr.number_of_vertices());
     points.reserve(tr.number_of_vertices());
     values.reserve(tr.number_of_vertices());
     for (Vertex_handle v : tr.finite_vertex_handles()) {
       if (with_index)
-        index.emplace(v, points.size());
+        index.push_back(v);
       if (with_handles)
         vertices.push_back(v);
       points.push_back(planar_coordinates(v->point()));
       values.push_back(CGAL::to_double(get(value_map, v)));
     }
+    index.finish();
   }
   std::size_t size() const { return points.size(); }
 };
