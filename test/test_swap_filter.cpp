@@ -737,15 +737,17 @@ TEST(SwapFilter, ParallelFirstPassIsTheSequentialRunBitForBit) {
         optimized<CGAL::Sequential_tag>(d, make_energy_criterion, sequential_counts);
     const auto parallel =
         optimized<CGAL::Parallel_if_available_tag>(d, make_energy_criterion, parallel_counts, true);
-    if (grid) // exact ties never swap
+    if (grid) { // exact ties never swap
       EXPECT_EQ(sequential.second.number_of_swaps, 0u);
-    else
+    } else {
       EXPECT_GT(sequential.second.number_of_swaps, 2000u);
+    }
     EXPECT_EQ(sequential.first, parallel.first) << (grid ? "grid" : "random");
     expect_same_statistics(sequential.second, parallel.second);
     EXPECT_EQ(sequential_counts, parallel_counts);
-    if (grid) // the ties reach the exact stage, in the copies of the criterion too
+    if (grid) { // the ties reach the exact stage, in the copies of the criterion too
       EXPECT_GT(sequential.second.number_of_exact_evaluations, 500u);
+    }
   }
   // The Delaunay criterion (stateless) from a non-Delaunay start: the parallel pass too.
   const Planar_data d = planar_data(12000, false, 5);
