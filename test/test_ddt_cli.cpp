@@ -7,11 +7,14 @@
 
 #include <CGAL/Clough_tocher_interpolant_2.h>
 #include <CGAL/Clough_tocher_interpolant_3.h>
+#include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_2.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/optimize_triangulation_2.h>
 
 #include <algorithm>
 #include <array>
@@ -74,9 +77,9 @@ Csv read_csv(const std::string& file) {
 // The library used directly, as the independent reference for the reports.
 
 typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K> Vb;
-typedef CGAL::Delaunay_triangulation_2<
-    K, CGAL::Triangulation_data_structure_2<Vb, CGAL::Triangulation_face_base_2<K>>>
-    Delaunay;
+typedef CGAL::Triangulation_data_structure_2<Vb, CGAL::Triangulation_face_base_2<K>> Tds;
+typedef CGAL::Delaunay_triangulation_2<K, Tds> Delaunay;
+typedef CGAL::Triangulation_2<K, Tds> Plain_triangulation;
 
 template <class T> struct Info_map {
   typedef Delaunay::Vertex_handle key_type;
@@ -101,6 +104,65 @@ double library_energy_planar_delaunay(const std::string& file) {
   DDT::Clough_tocher_interpolant_2<Delaunay, Info_map<double>, Info_map<K::Vector_2>> spline(
       dt, Info_map<double>{&values}, Info_map<K::Vector_2>{&gradients});
   return spline.thin_plate_energy();
+}
+
+/// The number of vertices on the convex hull of the planar sites of `file`.
+std::size_t hull_size(const std::string& file) {
+  const Csv csv = read_csv(file);
+  std::vector<K::Point_2> points;
+  for (const auto& r : csv.rows)
+    points.emplace_back(r[csv.column("x")], r[csv.column("y")]);
+  const Delaunay dt(points.begin(), points.end());
+  std::size_t h = 0;
+  auto v = dt.incident_vertices(dt.infinite_vertex()), done = v;
+  do
+    ++h;
+  while (++v != done);
+  return h;
+}
+
+/// The library's energy optimization of the planar data of `file` (given gradients) from its
+/// Delaunay triangulation: the statistics and the triangles (rows of the file, counter-clockwise).
+std::pair<DDT::Flip_statistics, std::vector<std::array<std::size_t, 3>>>
+library_energy_optimization(const std::string& file) {
+  const Csv csv = read_csv(file);
+  std::vector<std::pair<K::Point_2, std::size_t>> points;
+  std::vector<double> values;
+  std::vector<K::Vector_2> gradients;
+  for (const auto& r : csv.rows) {
+    points.emplace_back(K::Point_2(r[csv.column("x")], r[csv.column("y")]), points.size());
+    values.push_back(r[csv.column("f")]);
+    gradients.emplace_back(r[csv.column("fx")], r[csv.column("fy")]);
+  }
+  const Delaunay dt(points.begin(), points.end());
+  Plain_triangulation t(dt);
+  auto criterion = DDT::make_thin_plate_energy_criterion_2<K>(Info_map<double>{&values},
+                                                              Info_map<K::Vector_2>{&gradients});
+  const DDT::Flip_statistics stats = DDT::optimize_triangulation_2(t, criterion);
+  std::vector<std::array<std::size_t, 3>> triangles;
+  for (auto f : t.finite_face_handles())
+    triangles.push_back({{f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()}});
+  return {stats, triangles};
+}
+
+/// The smallest angle, in degrees, of the triangles (rows of the planar sites of `file`).
+double smallest_angle_degrees(const std::string& file,
+                              const std::vector<std::array<std::size_t, 3>>& triangles) {
+  const Csv csv = read_csv(file);
+  double smallest = 180;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      const auto& p = csv.rows[t[k]];
+      const auto& q = csv.rows[t[(k + 1) % 3]];
+      const auto& r = csv.rows[t[(k + 2) % 3]];
+      const double ux = q[csv.column("x")] - p[csv.column("x")],
+                   uy = q[csv.column("y")] - p[csv.column("y")];
+      const double vx = r[csv.column("x")] - p[csv.column("x")],
+                   vy = r[csv.column("y")] - p[csv.column("y")];
+      smallest = std::min(smallest,
+                          std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 / M_PI);
+    }
+  return smallest;
 }
 
 double library_energy_parametric(const std::string& file, const std::string& triangles) {
@@ -183,9 +245,9 @@ TEST_F(DdtCli, FrankeDelaunayReportMatchesLibrary) {
   EXPECT_EQ(r.get<std::string>("extrapolation"), "none");
   EXPECT_EQ(r.get<std::string>("input"), input);
   EXPECT_EQ(r.get<int>("vertices"), 100);
-  // Euler: a planar triangulation of n points with h on the hull has 2n - 2 - h triangles
-  EXPECT_GT(r.get<int>("triangles"), 100);
-  EXPECT_LT(r.get<int>("triangles"), 198);
+  // Euler: a planar triangulation of n points with h on the hull has 2n - 2 - h triangles, with
+  // h counted on the library's triangulation of the same sites
+  EXPECT_EQ(r.get<std::size_t>("triangles"), 2 * 100 - 2 - hull_size(input));
   const double energy = r.get<double>("energy");
   EXPECT_GT(energy, 0);
   expect_relative(energy, library_energy_planar_delaunay(input), 1e-9);
@@ -621,11 +683,7 @@ void expect_triangulation_of_the_hull(const std::string& file,
     points.emplace_back(r[csv.column("x")], r[csv.column("y")]);
   const std::size_t n = points.size();
   const Delaunay dt(points.begin(), points.end());
-  std::size_t h = 0;
-  auto v = dt.incident_vertices(dt.infinite_vertex()), done = v;
-  do
-    ++h;
-  while (++v != done);
+  const std::size_t h = hull_size(file);
   EXPECT_EQ(triangles.size(), 2 * n - h - 2);
   double hull_area = 0, area = 0;
   for (auto f : dt.finite_face_handles())
@@ -666,11 +724,16 @@ TEST_F(DdtCli, OptimizeLowersTheEnergyOfFranke100) {
   EXPECT_LT(after, before);
   EXPECT_GT(r.get<int>("swaps"), 0);
   EXPECT_EQ(r.get<int>("passes"), 1); // the priority queue
-  EXPECT_GE(r.get<int>("evaluations"), r.get<int>("swaps"));
-  EXPECT_GE(r.get<int>("exact_stage_calls"), 0);
-  EXPECT_GE(r.get<int>("invalid_candidates"), 0);
+  // the counts and the triangles of the library's own run on the same data
+  const auto [library, library_triangles] = library_energy_optimization(input);
+  EXPECT_EQ(r.get<std::size_t>("swaps"), library.number_of_swaps);
+  EXPECT_EQ(r.get<std::size_t>("evaluations"), library.number_of_evaluations);
+  EXPECT_EQ(r.get<std::size_t>("exact_stage_calls"), library.number_of_exact_evaluations);
+  EXPECT_EQ(r.get<std::size_t>("invalid_candidates"), library.number_of_invalid_candidates);
+  EXPECT_EQ(canonical(read_triangles(path("ddt.txt"))), canonical(library_triangles));
   EXPECT_EQ(r.get<double>("energy"), after);
-  EXPECT_LE(r.get<double>("min_angle_deg_after"), 60);
+  expect_relative(r.get<double>("min_angle_deg_after"),
+                  smallest_angle_degrees(input, read_triangles(path("ddt.txt"))), 1e-12);
   EXPECT_EQ(r.get<double>("min_angle_deg"), r.get<double>("min_angle_deg_after"));
   for (const char* stage : {"triangulation", "gradients", "optimization"})
     EXPECT_GE(r.get<double>(std::string("seconds.") + stage), 0) << stage;
