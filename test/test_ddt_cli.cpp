@@ -90,19 +90,28 @@ template <class T> struct Info_map {
   friend reference get(const Info_map& m, key_type v) { return (*m.data)[v->info()]; }
 };
 
-double library_energy_planar_delaunay(const std::string& file) {
-  const Csv csv = read_csv(file);
+/// The planar data of a file with columns x, y, f, fx, fy: sites numbered by row.
+struct Csv_planar_data {
   std::vector<std::pair<K::Point_2, std::size_t>> points;
   std::vector<double> values;
   std::vector<K::Vector_2> gradients;
+};
+Csv_planar_data read_planar_data(const std::string& file) {
+  const Csv csv = read_csv(file);
+  Csv_planar_data d;
   for (const auto& r : csv.rows) {
-    points.emplace_back(K::Point_2(r[csv.column("x")], r[csv.column("y")]), points.size());
-    values.push_back(r[csv.column("f")]);
-    gradients.emplace_back(r[csv.column("fx")], r[csv.column("fy")]);
+    d.points.emplace_back(K::Point_2(r[csv.column("x")], r[csv.column("y")]), d.points.size());
+    d.values.push_back(r[csv.column("f")]);
+    d.gradients.emplace_back(r[csv.column("fx")], r[csv.column("fy")]);
   }
-  Delaunay dt(points.begin(), points.end());
+  return d;
+}
+
+double library_energy_planar_delaunay(const std::string& file) {
+  const Csv_planar_data d = read_planar_data(file);
+  Delaunay dt(d.points.begin(), d.points.end());
   DDT::Clough_tocher_interpolant_2<Delaunay, Info_map<double>, Info_map<K::Vector_2>> spline(
-      dt, Info_map<double>{&values}, Info_map<K::Vector_2>{&gradients});
+      dt, Info_map<double>{&d.values}, Info_map<K::Vector_2>{&d.gradients});
   return spline.thin_plate_energy();
 }
 
@@ -125,19 +134,11 @@ std::size_t hull_size(const std::string& file) {
 /// Delaunay triangulation: the statistics and the triangles (rows of the file, counter-clockwise).
 std::pair<DDT::Flip_statistics, std::vector<std::array<std::size_t, 3>>>
 library_energy_optimization(const std::string& file) {
-  const Csv csv = read_csv(file);
-  std::vector<std::pair<K::Point_2, std::size_t>> points;
-  std::vector<double> values;
-  std::vector<K::Vector_2> gradients;
-  for (const auto& r : csv.rows) {
-    points.emplace_back(K::Point_2(r[csv.column("x")], r[csv.column("y")]), points.size());
-    values.push_back(r[csv.column("f")]);
-    gradients.emplace_back(r[csv.column("fx")], r[csv.column("fy")]);
-  }
-  const Delaunay dt(points.begin(), points.end());
+  const Csv_planar_data d = read_planar_data(file);
+  const Delaunay dt(d.points.begin(), d.points.end());
   Plain_triangulation t(dt);
-  auto criterion = DDT::make_thin_plate_energy_criterion_2<K>(Info_map<double>{&values},
-                                                              Info_map<K::Vector_2>{&gradients});
+  auto criterion = DDT::make_thin_plate_energy_criterion_2<K>(Info_map<double>{&d.values},
+                                                              Info_map<K::Vector_2>{&d.gradients});
   const DDT::Flip_statistics stats = DDT::optimize_triangulation_2(t, criterion);
   std::vector<std::array<std::size_t, 3>> triangles;
   for (auto f : t.finite_face_handles())
