@@ -118,6 +118,89 @@ struct Has_approximate_decrease<
 // standard libraries, the engine does not).
 inline double uniform_01(std::mt19937_64& engine) { return double(engine() >> 11) * 0x1.0p-53; }
 
+/// The swappable edges (not hull, not constrained) of the adaptor's triangulation, as vertex
+/// pairs in the order of their vertex ids, so that the random choices depend on the points only.
+template <class Adaptor>
+std::vector<std::pair<typename Adaptor::Vertex_handle, typename Adaptor::Vertex_handle>>
+swappable_edges_by_ids(const Adaptor& m) {
+  typedef typename Adaptor::Vertex_handle Vertex_handle;
+  std::vector<std::tuple<std::size_t, std::size_t, Vertex_handle, Vertex_handle>> sorted;
+  m.for_each_edge([&](const typename Adaptor::Edge& e) {
+    typename Adaptor::Configuration q;
+    if (m.configuration(e, q, false) == Swap_status::not_a_candidate)
+      return;
+    const auto [a, b] = m.endpoints(e);
+    const std::size_t i = m.id(a), j = m.id(b);
+    sorted.emplace_back((std::min)(i, j), (std::max)(i, j), a, b);
+  });
+  std::sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) {
+    return std::tie(std::get<0>(x), std::get<1>(x)) < std::tie(std::get<0>(y), std::get<1>(y));
+  });
+  std::vector<std::pair<Vertex_handle, Vertex_handle>> edges;
+  for (const auto& e : sorted)
+    edges.emplace_back(std::get<2>(e), std::get<3>(e));
+  return edges;
+}
+
+/// The triangulation as its sorted edges, by vertex ids (to recognize a return to L).
+template <class Adaptor>
+std::vector<std::pair<std::size_t, std::size_t>> edge_ids(const Adaptor& m) {
+  std::vector<std::pair<std::size_t, std::size_t>> ids;
+  m.for_each_edge([&](const typename Adaptor::Edge& e) {
+    const auto [a, b] = m.endpoints(e);
+    ids.emplace_back((std::min)(m.id(a), m.id(b)), (std::max)(m.id(a), m.id(b)));
+  });
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+/// The automatic initial temperature: the mean size of a swap's change of cost at L, over the
+/// valid swaps with a finite approximate decrease (0 if there is none).
+template <bool outer, class Adaptor, class SwapCriterion, class EdgePairs>
+double mean_absolute_decrease(Adaptor& m, SwapCriterion& criterion, const EdgePairs& edges) {
+  double sum = 0;
+  std::size_t count = 0;
+  for (const auto& [a, b] : edges) {
+    typename Adaptor::Edge e;
+    typename Adaptor::Configuration q;
+    m.find_edge(a, b, e);
+    if (m.configuration(e, q, outer) != Swap_status::valid)
+      continue;
+    const double d = criterion.approximate_decrease(q);
+    if (std::isfinite(d)) {
+      sum += std::abs(d);
+      ++count;
+    }
+  }
+  return count > 0 ? sum / double(count) : 0.;
+}
+
+/// The change of cost of swapping edge e, in the unit of the approximate decrease (+infinity for a
+/// repair); false if e cannot be swapped.
+template <bool outer, class Adaptor, class SwapCriterion>
+bool annealing_step_decrease(const Adaptor& m, SwapCriterion& criterion,
+                             const typename Adaptor::Edge& e, double& d) {
+  typename Adaptor::Configuration q;
+  const Swap_status status = m.configuration(e, q, outer);
+  if (status == Swap_status::repair)
+    d = std::numeric_limits<double>::infinity();
+  else if (status == Swap_status::valid)
+    d = criterion.approximate_decrease(q);
+  else
+    return false;
+  return true;
+}
+
+/// Metropolis' rule: downhill (or level) always, uphill with probability exp(d / temperature),
+/// never into an unknown (NaN) change.
+inline bool metropolis_accepts(double d, double temperature, std::mt19937_64& engine) {
+  if (!(d == d))
+    return false;
+  if (d >= 0)
+    return true;
+  return temperature > 0 && uniform_01(engine) < std::exp(d / temperature);
+}
+
 } // namespace internal
 
 /*!
@@ -249,60 +332,18 @@ anneal_triangulation_2(Triangulation& triangulation, SwapCriterion& criterion,
     return stats;
 
   Adaptor m(triangulation);
-  // The swappable edges, in the order of their vertex ids; a swap replaces its slot, and the
-  // other edges (hull, constrained) never change.
-  std::vector<std::pair<Vertex_handle, Vertex_handle>> edges;
-  {
-    std::vector<std::tuple<std::size_t, std::size_t, Vertex_handle, Vertex_handle>> sorted;
-    m.for_each_edge([&](const Edge& e) {
-      Configuration q;
-      if (m.configuration(e, q, false) == internal::Swap_status::not_a_candidate)
-        return;
-      const auto [a, b] = m.endpoints(e);
-      const std::size_t i = m.id(a), j = m.id(b);
-      sorted.emplace_back((std::min)(i, j), (std::max)(i, j), a, b);
-    });
-    std::sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) {
-      return std::tie(std::get<0>(x), std::get<1>(x)) < std::tie(std::get<0>(y), std::get<1>(y));
-    });
-    for (const auto& s : sorted)
-      edges.emplace_back(std::get<2>(s), std::get<3>(s));
-  }
+  // A swap replaces its slot in `edges`; the other edges (hull, constrained) never change.
+  std::vector<std::pair<Vertex_handle, Vertex_handle>> edges = internal::swappable_edges_by_ids(m);
   if (edges.empty())
     return stats;
-  // The triangulation as its sorted edges, by vertex ids.
-  const auto edge_ids = [&m]() {
-    std::vector<std::pair<std::size_t, std::size_t>> ids;
-    m.for_each_edge([&](const Edge& e) {
-      const auto [a, b] = m.endpoints(e);
-      ids.emplace_back((std::min)(m.id(a), m.id(b)), (std::max)(m.id(a), m.id(b)));
-    });
-    std::sort(ids.begin(), ids.end());
-    return ids;
-  };
-  const std::vector<std::pair<std::size_t, std::size_t>> edges_of_reference = edge_ids();
+  const std::vector<std::pair<std::size_t, std::size_t>> edges_of_reference = internal::edge_ids(m);
 
   const std::size_t iterations = choose_parameter(
       get_parameter(np, CGAL::internal_np::number_of_iterations), 100 * edges.size());
   double temperature =
       choose_parameter(get_parameter(np, internal_np::initial_temperature_t()), -1.);
-  if (temperature < 0) { // automatic: the mean size of a swap's change of cost at L
-    double sum = 0;
-    std::size_t count = 0;
-    for (const auto& [a, b] : edges) {
-      Edge e;
-      Configuration q;
-      m.find_edge(a, b, e);
-      if (m.configuration(e, q, outer) != internal::Swap_status::valid)
-        continue;
-      const double d = criterion.approximate_decrease(q);
-      if (std::isfinite(d)) {
-        sum += std::abs(d);
-        ++count;
-      }
-    }
-    temperature = count > 0 ? sum / double(count) : 0.;
-  }
+  if (temperature < 0) // automatic
+    temperature = internal::mean_absolute_decrease<outer>(m, criterion, edges);
   const double cooling =
       choose_parameter(get_parameter(np, internal_np::cooling_factor_t()),
                        iterations > 0 ? std::pow(0.001, 1. / double(iterations)) : 1.);
@@ -333,25 +374,12 @@ anneal_triangulation_2(Triangulation& triangulation, SwapCriterion& criterion,
     const bool found = m.find_edge(edges[slot].first, edges[slot].second, e);
     CGAL_assertion(found);
     CGAL_USE(found);
-    Configuration q;
-    const internal::Swap_status status = m.configuration(e, q, outer);
     double d;
-    if (status == internal::Swap_status::repair) {
-      d = std::numeric_limits<double>::infinity();
-    } else if (status == internal::Swap_status::valid) {
-      d = criterion.approximate_decrease(q);
-    } else {
+    if (!internal::annealing_step_decrease<outer>(m, criterion, e, d)) {
       ++stats.number_of_invalid_candidates;
       continue;
     }
-    bool accept;
-    if (!(d == d))
-      accept = false; // unknown change: never a random move into it
-    else if (d >= 0)
-      accept = true;
-    else
-      accept = temperature > 0 && internal::uniform_01(engine) < std::exp(d / temperature);
-    if (!accept)
+    if (!internal::metropolis_accepts(d, temperature, engine))
       continue;
     e = m.flip(e);
     edges[slot] = m.endpoints(e);
@@ -386,7 +414,7 @@ anneal_triangulation_2(Triangulation& triangulation, SwapCriterion& criterion,
   else
     keep = estimate > 0;
   // Rounding may let the annealing "improve" on L by returning to it: then L' is L.
-  if (keep && edge_ids() == edges_of_reference)
+  if (keep && internal::edge_ids(m) == edges_of_reference)
     keep = false;
   if (!keep)
     m.undo_to(0);
