@@ -220,6 +220,146 @@ CGAL_DDT_PACKAGE_PARAMETER(relative_smoothing, double)
 
 } // namespace parameters
 
+namespace internal {
+
+/// The least-squares fit's samples in double, centred at their centroid (no cancellation with
+/// large offsets), with their parameter points; false and `message` on a parameter point outside
+/// [0, 1]^2 or a non-finite coordinate.
+template <class ParameterRange, class Point_3>
+bool centred_fit_samples(const ParameterRange& uv, const std::vector<Point_3>& samples,
+                         std::vector<std::array<double, 3>>& p,
+                         std::vector<std::array<double, 2>>& t, std::array<double, 3>& centroid,
+                         std::string& message) {
+  const std::size_t m = std::size(samples);
+  p.resize(m);
+  t.resize(m);
+  centroid = {{0.0, 0.0, 0.0}};
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::array<double, 2> t_i = parameter_point(uv[i]);
+    const double u = t_i[0], v = t_i[1];
+    if (!(u >= 0.0 && u <= 1.0 && v >= 0.0 && v <= 1.0)) { // also NaN
+      message = "parameter point " + std::to_string(i) + " is not in [0, 1]^2";
+      return false;
+    }
+    const auto& q = samples[i];
+    p[i] = {{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
+    if (!std::isfinite(p[i][0]) || !std::isfinite(p[i][1]) || !std::isfinite(p[i][2])) {
+      message = "sample " + std::to_string(i) + " has a coordinate that is not finite";
+      return false;
+    }
+    t[i] = {{u, v}};
+    for (std::size_t k = 0; k < 3; ++k)
+      centroid[k] += p[i][k];
+  }
+  if (m > 0)
+    for (std::size_t k = 0; k < 3; ++k)
+      centroid[k] /= double(m);
+  for (auto& q : p)
+    for (std::size_t k = 0; k < 3; ++k)
+      q[k] -= centroid[k];
+  return true;
+}
+
+/// B^T B in its band and B^T p: entry (a, b) with a = (i, j), b = (i + di, j + dj),
+/// |di|, |dj| <= 3, at band[a][(di + 3) * 7 + dj + 3].
+inline void accumulate_normal_equations(const Clamped_cubic_bspline_basis& bu,
+                                        const Clamped_cubic_bspline_basis& bv, std::size_t n_v,
+                                        const std::vector<std::array<double, 2>>& t,
+                                        const std::vector<std::array<double, 3>>& p,
+                                        std::vector<std::array<double, 49>>& band,
+                                        Eigen::MatrixXd& rhs) {
+  for (auto& row : band)
+    row.fill(0.0);
+  rhs.setZero();
+  for (std::size_t s = 0; s < t.size(); ++s) {
+    const std::size_t su = bu.span(t[s][0]), sv = bv.span(t[s][1]);
+    const std::array<double, 4> fu = bu.values(su, t[s][0], 0), fv = bv.values(sv, t[s][1], 0);
+    std::array<double, 16> w;
+    for (std::size_t r = 0; r < 4; ++r)
+      for (std::size_t c = 0; c < 4; ++c)
+        w[r * 4 + c] = fu[r] * fv[c];
+    for (std::size_t a = 0; a < 16; ++a) {
+      const std::size_t row = (su + a / 4) * n_v + sv + a % 4;
+      for (std::size_t k = 0; k < 3; ++k)
+        rhs(Eigen::Index(row), Eigen::Index(k)) += w[a] * p[s][k];
+      for (std::size_t b = 0; b < 16; ++b) {
+        const int di = int(b / 4) - int(a / 4), dj = int(b % 4) - int(a % 4);
+        band[row][std::size_t((di + 3) * 7 + dj + 3)] += w[a] * w[b];
+      }
+    }
+  }
+}
+
+/// A = B^T B + mu E as a sparse matrix (E the thin-plate energy form of the control points).
+inline Eigen::SparseMatrix<double> normal_matrix(const std::vector<std::array<double, 49>>& band,
+                                                 const Thin_plate_energy_form& energy, double mu,
+                                                 std::size_t n_u, std::size_t n_v) {
+  typedef Eigen::Triplet<double> Triplet;
+  std::vector<Triplet> triplets;
+  triplets.reserve(n_u * n_v * 49);
+  for (std::size_t i = 0; i < n_u; ++i)
+    for (std::size_t j = 0; j < n_v; ++j)
+      for (int di = -3; di <= 3; ++di)
+        for (int dj = -3; dj <= 3; ++dj) {
+          const long k = long(i) + di, l = long(j) + dj;
+          if (k < 0 || l < 0 || k >= long(n_u) || l >= long(n_v))
+            continue;
+          double value = band[i * n_v + j][std::size_t((di + 3) * 7 + dj + 3)];
+          if (mu > 0.0)
+            value += mu * energy(i, j, di, dj);
+          if (value != 0.0)
+            triplets.emplace_back(Eigen::Index(i * n_v + j),
+                                  Eigen::Index(std::size_t(k) * n_v + std::size_t(l)), value);
+        }
+  Eigen::SparseMatrix<double> system{Eigen::Index(n_u * n_v), Eigen::Index(n_u * n_v)};
+  system.setFromTriplets(triplets.begin(), triplets.end());
+  return system;
+}
+
+/// Solves A x = rhs (sparse LDL^T, one step of iterative refinement); false if A is singular
+/// (a pivot at rounding level relative to the largest: A is positive semidefinite, so a numerical
+/// null space, no unique minimiser) or the solution is not finite.
+inline bool solve_normal_equations(const Eigen::SparseMatrix<double>& system,
+                                   const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) {
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+  if (solver.info() != Eigen::Success)
+    return false;
+  const Eigen::VectorXd d = solver.vectorD();
+  if (!(d.minCoeff() > 1e-12 * d.maxCoeff()) || !std::isfinite(d.maxCoeff()))
+    return false;
+  x = solver.solve(rhs);
+  x += solver.solve(rhs - system * x);
+  return solver.info() == Eigen::Success && x.allFinite();
+}
+
+/// The root mean square and the largest distance from the centred samples to the surface of the
+/// centred control points `x`.
+inline void fit_residuals(const Clamped_cubic_bspline_basis& bu,
+                          const Clamped_cubic_bspline_basis& bv, std::size_t n_v,
+                          const std::vector<std::array<double, 2>>& t,
+                          const std::vector<std::array<double, 3>>& p, const Eigen::MatrixXd& x,
+                          double& rms, double& largest_distance) {
+  double sum = 0.0, largest = 0.0;
+  for (std::size_t s = 0; s < t.size(); ++s) {
+    const std::size_t su = bu.span(t[s][0]), sv = bv.span(t[s][1]);
+    const std::array<double, 4> fu = bu.values(su, t[s][0], 0), fv = bv.values(sv, t[s][1], 0);
+    std::array<double, 3> e = {{-p[s][0], -p[s][1], -p[s][2]}};
+    for (std::size_t r = 0; r < 4; ++r)
+      for (std::size_t c = 0; c < 4; ++c) {
+        const Eigen::Index a = Eigen::Index((su + r) * n_v + sv + c);
+        for (std::size_t k = 0; k < 3; ++k)
+          e[k] += fu[r] * fv[c] * x(a, Eigen::Index(k));
+      }
+    const double dist2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+    sum += dist2;
+    largest = std::max(largest, dist2);
+  }
+  rms = !t.empty() ? std::sqrt(sum / double(t.size())) : 0.0;
+  largest_distance = std::sqrt(largest);
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgDataDependentTriangulationPipeline
 
@@ -305,30 +445,12 @@ fit_bspline_surface(const ParameterRange& uv, const std::vector<typename Kernel:
                                                        " parameter points for " +
                                                        std::to_string(m) + " samples");
 
-  std::vector<std::array<double, 3>> p(m);
-  std::vector<std::array<double, 2>> t(m);
-  std::array<double, 3> centroid = {{0.0, 0.0, 0.0}};
-  for (std::size_t i = 0; i < m; ++i) {
-    const std::array<double, 2> t_i = internal::parameter_point(uv[i]);
-    const double u = t_i[0], v = t_i[1];
-    if (!(u >= 0.0 && u <= 1.0 && v >= 0.0 && v <= 1.0)) // also NaN
-      return fail(Bspline_fit_status::invalid_sample,
-                  "parameter point " + std::to_string(i) + " is not in [0, 1]^2");
-    const auto& q = samples[i];
-    p[i] = {{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
-    if (!std::isfinite(p[i][0]) || !std::isfinite(p[i][1]) || !std::isfinite(p[i][2]))
-      return fail(Bspline_fit_status::invalid_sample,
-                  "sample " + std::to_string(i) + " has a coordinate that is not finite");
-    t[i] = {{u, v}};
-    for (std::size_t k = 0; k < 3; ++k)
-      centroid[k] += p[i][k];
-  }
-  if (m > 0)
-    for (std::size_t k = 0; k < 3; ++k)
-      centroid[k] /= double(m);
-  for (auto& q : p)
-    for (std::size_t k = 0; k < 3; ++k)
-      q[k] -= centroid[k];
+  std::vector<std::array<double, 3>> p;
+  std::vector<std::array<double, 2>> t;
+  std::array<double, 3> centroid;
+  std::string message;
+  if (!internal::centred_fit_samples(uv, samples, p, t, centroid, message))
+    return fail(Bspline_fit_status::invalid_sample, message);
 
   const bool absolute =
       !CGAL::parameters::is_default_parameter<NamedParameters,
@@ -340,30 +462,10 @@ fit_bspline_surface(const ParameterRange& uv, const std::vector<typename Kernel:
   CGAL_precondition(absolute ? (given_mu >= 0.0 && std::isfinite(given_mu))
                              : (lambda >= 0.0 && std::isfinite(lambda)));
 
-  // A = B^T B + mu E, accumulated in its band: entry (a, b) with a = (i, j),
-  // b = (i + di, j + dj), |di|, |dj| <= 3, at band[a][(di + 3) * 7 + dj + 3].
   const internal::Clamped_cubic_bspline_basis bu(n_u), bv(n_v);
   std::vector<std::array<double, 49>> band(size);
-  for (auto& row : band)
-    row.fill(0.0);
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(size), 3);
-  for (std::size_t s = 0; s < m; ++s) {
-    const std::size_t su = bu.span(t[s][0]), sv = bv.span(t[s][1]);
-    const std::array<double, 4> fu = bu.values(su, t[s][0], 0), fv = bv.values(sv, t[s][1], 0);
-    std::array<double, 16> w;
-    for (std::size_t r = 0; r < 4; ++r)
-      for (std::size_t c = 0; c < 4; ++c)
-        w[r * 4 + c] = fu[r] * fv[c];
-    for (std::size_t a = 0; a < 16; ++a) {
-      const std::size_t row = (su + a / 4) * n_v + sv + a % 4;
-      for (std::size_t k = 0; k < 3; ++k)
-        rhs(Eigen::Index(row), Eigen::Index(k)) += w[a] * p[s][k];
-      for (std::size_t b = 0; b < 16; ++b) {
-        const int di = int(b / 4) - int(a / 4), dj = int(b % 4) - int(a % 4);
-        band[row][std::size_t((di + 3) * 7 + dj + 3)] += w[a] * w[b];
-      }
-    }
-  }
+  Eigen::MatrixXd rhs(Eigen::Index(size), 3);
+  internal::accumulate_normal_equations(bu, bv, n_v, t, p, band, rhs);
   const bool smoothing = absolute ? given_mu > 0.0 : lambda > 0.0;
   if (m < (smoothing ? std::size_t(3) : size))
     return fail(Bspline_fit_status::too_few_samples,
@@ -372,45 +474,17 @@ fit_bspline_surface(const ParameterRange& uv, const std::vector<typename Kernel:
                     (smoothing ? std::string() : std::string(" without smoothing")));
 
   const double mu = absolute ? given_mu : lambda * double(m);
-  const internal::Thin_plate_energy_form energy(bu, bv);
   result.smoothing_weight = mu;
-
-  typedef Eigen::Triplet<double> Triplet;
-  std::vector<Triplet> triplets;
-  triplets.reserve(size * 49);
-  for (std::size_t i = 0; i < n_u; ++i)
-    for (std::size_t j = 0; j < n_v; ++j)
-      for (int di = -3; di <= 3; ++di)
-        for (int dj = -3; dj <= 3; ++dj) {
-          const long k = long(i) + di, l = long(j) + dj;
-          if (k < 0 || l < 0 || k >= long(n_u) || l >= long(n_v))
-            continue;
-          double value = band[i * n_v + j][std::size_t((di + 3) * 7 + dj + 3)];
-          if (mu > 0.0)
-            value += mu * energy(i, j, di, dj);
-          if (value != 0.0)
-            triplets.emplace_back(Eigen::Index(i * n_v + j),
-                                  Eigen::Index(std::size_t(k) * n_v + std::size_t(l)), value);
-        }
-  Eigen::SparseMatrix<double> system{Eigen::Index(size), Eigen::Index(size)};
-  system.setFromTriplets(triplets.begin(), triplets.end());
-
-  const std::string singular =
-      smoothing ? "the normal equations are singular: the parameter points are (nearly) collinear"
-                : "the normal equations are singular: the samples do not determine every "
-                  "control point (e.g. knot cells without samples); use smoothing";
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
-  if (solver.info() != Eigen::Success)
-    return fail(Bspline_fit_status::singular_system, singular);
-  const Eigen::VectorXd d = solver.vectorD();
-  // The matrix is positive semidefinite; a pivot at rounding level relative to the largest one
-  // means a (numerical) null space, i.e. no unique minimiser.
-  if (!(d.minCoeff() > 1e-12 * d.maxCoeff()) || !std::isfinite(d.maxCoeff()))
-    return fail(Bspline_fit_status::singular_system, singular);
-  Eigen::MatrixXd x = solver.solve(rhs);
-  x += solver.solve(rhs - system * x); // one step of iterative refinement
-  if (solver.info() != Eigen::Success || !x.allFinite())
-    return fail(Bspline_fit_status::singular_system, singular);
+  const Eigen::SparseMatrix<double> system =
+      internal::normal_matrix(band, internal::Thin_plate_energy_form(bu, bv), mu, n_u, n_v);
+  Eigen::MatrixXd x;
+  if (!internal::solve_normal_equations(system, rhs, x))
+    return fail(Bspline_fit_status::singular_system,
+                smoothing ? "the normal equations are singular: the parameter points are "
+                            "(nearly) collinear"
+                          : "the normal equations are singular: the samples do not determine "
+                            "every control point (e.g. knot cells without samples); use "
+                            "smoothing");
 
   std::vector<typename Kernel::Point_3> control;
   control.reserve(size);
@@ -418,25 +492,7 @@ fit_bspline_surface(const ParameterRange& uv, const std::vector<typename Kernel:
     control.emplace_back(x(Eigen::Index(a), 0) + centroid[0], x(Eigen::Index(a), 1) + centroid[1],
                          x(Eigen::Index(a), 2) + centroid[2]);
   result.surface = Tensor_product_bspline_surface_3<Kernel>(n_u, n_v, std::move(control));
-
-  // Residuals from the centred solution (no cancellation with large offsets).
-  double sum = 0.0, largest = 0.0;
-  for (std::size_t s = 0; s < m; ++s) {
-    const std::size_t su = bu.span(t[s][0]), sv = bv.span(t[s][1]);
-    const std::array<double, 4> fu = bu.values(su, t[s][0], 0), fv = bv.values(sv, t[s][1], 0);
-    std::array<double, 3> e = {{-p[s][0], -p[s][1], -p[s][2]}};
-    for (std::size_t r = 0; r < 4; ++r)
-      for (std::size_t c = 0; c < 4; ++c) {
-        const Eigen::Index a = Eigen::Index((su + r) * n_v + sv + c);
-        for (std::size_t k = 0; k < 3; ++k)
-          e[k] += fu[r] * fv[c] * x(a, Eigen::Index(k));
-      }
-    const double dist2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
-    sum += dist2;
-    largest = std::max(largest, dist2);
-  }
-  result.rms_residual = m > 0 ? std::sqrt(sum / double(m)) : 0.0;
-  result.max_residual = std::sqrt(largest);
+  internal::fit_residuals(bu, bv, n_v, t, p, x, result.rms_residual, result.max_residual);
   return result;
 }
 
