@@ -387,6 +387,159 @@ inline void equalize_areas(Planar_remesh& r, std::vector<Vector3d>& lifted,
     }
 }
 
+/// The uv and 3D corners of every face and the orientation of its uv triangle, and the signed
+/// area of the uv domain; false if a face is not a triangle.
+template <class TriangleMesh, class UVMap, class VertexPointMap>
+bool parameter_domain_faces(const TriangleMesh& mesh, const UVMap& uv_map,
+                            const VertexPointMap& vpm, std::vector<std::array<double, 2>>& uv,
+                            std::vector<Vector3d>& xyz,
+                            std::vector<CGAL::Orientation>& orientations, double& signed_area) {
+  signed_area = 0;
+  for (auto f : faces(mesh)) {
+    if (CGAL::halfedges_around_face(halfedge(f, mesh), mesh).size() != 3)
+      return false;
+    const auto h = halfedge(f, mesh);
+    const auto a = get(uv_map, source(h, mesh)), b = get(uv_map, target(h, mesh)),
+               c = get(uv_map, target(next(h, mesh), mesh));
+    for (const auto* p : {&a, &b, &c})
+      uv.push_back({CGAL::to_double(p->x()), CGAL::to_double(p->y())});
+    for (auto v : {source(h, mesh), target(h, mesh), target(next(h, mesh), mesh)})
+      xyz.push_back(to_vector3(get(vpm, v)));
+    orientations.push_back(uv_orientation(a, b, c));
+    signed_area += signed_area_2(a, b, c);
+  }
+  return true;
+}
+
+/// Leaves the degenerate uv triangles (e.g. three border vertices on one side of a square border)
+/// out of `uv` and `xyz`: they cover no area of the domain, point location ignores them, their
+/// neighbours cover their edges. Returns how many there were.
+inline std::size_t drop_degenerate_uv_triangles(const std::vector<CGAL::Orientation>& orientations,
+                                                std::vector<std::array<double, 2>>& uv,
+                                                std::vector<Vector3d>& xyz) {
+  std::size_t kept = 0, degenerate = 0;
+  for (std::size_t f = 0; f < orientations.size(); ++f) {
+    if (orientations[f] == CGAL::COLLINEAR) {
+      ++degenerate;
+      continue;
+    }
+    for (std::size_t k = 0; k < 3; ++k) {
+      uv[3 * kept + k] = uv[3 * f + k];
+      xyz[3 * kept + k] = xyz[3 * f + k];
+    }
+    ++kept;
+  }
+  uv.resize(3 * kept);
+  xyz.resize(3 * kept);
+  return degenerate;
+}
+
+/// The radius of the largest circle centred at (1/2, 1/2) inside the uv domain: the distance to
+/// the border edges (the edges of exactly one uv triangle).
+inline double inscribed_radius_at_centre(const std::vector<std::array<double, 2>>& uv) {
+  double radius = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<std::array<double, 4>, int>> edges;
+  for (std::size_t i = 0; i < uv.size(); ++i) {
+    const auto& p = uv[i];
+    const auto& q = uv[i % 3 == 2 ? i - 2 : i + 1];
+    // key: the ordered endpoints, so an interior edge appears twice
+    std::array<double, 4> key = p < q ? std::array<double, 4>{p[0], p[1], q[0], q[1]}
+                                      : std::array<double, 4>{q[0], q[1], p[0], p[1]};
+    edges.push_back({key, 0});
+  }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].first == edges[i].first)
+      ++j;
+    if (j - i == 1) {
+      typedef CGAL::Epick::Point_2 P;
+      const auto& e = edges[i].first;
+      radius = (std::min)(radius,
+                          std::sqrt(CGAL::squared_distance(
+                              P(0.5, 0.5), CGAL::Epick::Segment_2(P(e[0], e[1]), P(e[2], e[3])))));
+    }
+    i = j;
+  }
+  return radius;
+}
+
+/// The planar remesh of `pattern` at `resolution` (over the uv domain `uv` for the inscribed
+/// pattern); `invalid_resolution`, with the detail of the message, when out of range.
+inline Remesh_status planar_remesh(Remesh_pattern pattern, std::size_t resolution,
+                                   bool triangles_out, const std::vector<std::array<double, 2>>& uv,
+                                   Planar_remesh& planar, std::string& detail) {
+  if (pattern == Remesh_pattern::quad_grid) {
+    if (resolution < 2 || resolution > 32768) {
+      detail = ": quad grid of " + std::to_string(resolution) + " x " + std::to_string(resolution);
+      return Remesh_status::invalid_resolution;
+    }
+    planar = square_grid(resolution, !triangles_out);
+    return Remesh_status::success;
+  }
+  if (resolution > 15) {
+    detail = ": " + std::to_string(resolution) + " subdivision levels";
+    return Remesh_status::invalid_resolution;
+  }
+  const std::size_t m = std::size_t(1) << resolution;
+  if (pattern == Remesh_pattern::triangle_subdivision) {
+    planar = square_grid(m + 1, false);
+    return Remesh_status::success;
+  }
+  const double radius = inscribed_radius_at_centre(uv);
+  const double s = radius * std::sqrt(3.0) / 2;
+  planar = triangle_lattice({0.5, 0.5 - radius}, {0.5 + s, 0.5 + radius / 2},
+                            {0.5 - s, 0.5 + radius / 2}, m);
+  return Remesh_status::success;
+}
+
+/// The planar vertices lifted by `locator`: vertices within `tolerance` of the domain are
+/// snapped (counted in `result`), the others counted in `outside` (farthest: `max_outside`).
+template <class Result>
+std::vector<Vector3d>
+lift_planar_remesh(const Parameter_domain_locator& locator, const Planar_remesh& planar,
+                   double tolerance, Result& result, std::size_t& outside, double& max_outside) {
+  std::vector<Vector3d> lifted(planar.points.size());
+  outside = 0;
+  max_outside = 0;
+  for (std::size_t i = 0; i < planar.points.size(); ++i) {
+    double distance = 0;
+    lifted[i] = locator.lift(planar.points[i][0], planar.points[i][1], distance);
+    if (distance > tolerance) {
+      ++outside;
+      max_outside = (std::max)(max_outside, distance);
+    } else if (distance > 0) {
+      ++result.snapped_points;
+      result.max_snap_distance = (std::max)(result.max_snap_distance, distance);
+    }
+  }
+  return lifted;
+}
+
+/// Adds the lifted remesh to `out`, its faces reversed for a clockwise uv domain.
+template <class OutputMesh>
+void add_lifted_remesh(const Planar_remesh& planar, const std::vector<Vector3d>& lifted,
+                       bool clockwise, OutputMesh& out) {
+  typedef typename boost::graph_traits<OutputMesh>::vertex_descriptor out_vertex;
+  typedef typename boost::property_map<OutputMesh, CGAL::vertex_point_t>::type Out_point_map;
+  typedef typename boost::property_traits<Out_point_map>::value_type Out_point;
+  Out_point_map out_points = get(CGAL::vertex_point, out);
+  std::vector<out_vertex> vertex_of(lifted.size());
+  for (std::size_t i = 0; i < lifted.size(); ++i) {
+    vertex_of[i] = add_vertex(out);
+    put(out_points, vertex_of[i], Out_point(lifted[i][0], lifted[i][1], lifted[i][2]));
+  }
+  std::vector<out_vertex> face;
+  for (const auto& f : planar.faces) {
+    face.clear();
+    for (std::size_t i : f)
+      face.push_back(vertex_of[i]);
+    if (clockwise)
+      std::reverse(face.begin(), face.end());
+    CGAL::Euler::add_face(face, out);
+  }
+}
+
 } // namespace internal
 
 /*!
@@ -465,114 +618,31 @@ remesh_in_parameter_domain(const TriangleMesh& mesh, UVMap uv_map, OutputMesh& o
   std::vector<Vector3d> xyz;
   std::vector<CGAL::Orientation> orientations;
   double signed_area = 0;
-  for (auto f : faces(mesh)) {
-    if (CGAL::halfedges_around_face(halfedge(f, mesh), mesh).size() != 3)
-      return fail(Remesh_status::not_a_triangle_mesh, "");
-    const auto h = halfedge(f, mesh);
-    const auto a = get(uv_map, source(h, mesh)), b = get(uv_map, target(h, mesh)),
-               c = get(uv_map, target(next(h, mesh), mesh));
-    for (const auto* p : {&a, &b, &c})
-      uv.push_back({CGAL::to_double(p->x()), CGAL::to_double(p->y())});
-    for (auto v : {source(h, mesh), target(h, mesh), target(next(h, mesh), mesh)})
-      xyz.push_back(internal::to_vector3(get(vpm, v)));
-    orientations.push_back(internal::uv_orientation(a, b, c));
-    signed_area += internal::signed_area_2(a, b, c);
-  }
+  if (!internal::parameter_domain_faces(mesh, uv_map, vpm, uv, xyz, orientations, signed_area))
+    return fail(Remesh_status::not_a_triangle_mesh, "");
   if (orientations.empty())
     return fail(Remesh_status::empty_mesh, "");
   const bool clockwise = signed_area < 0;
-  std::size_t flipped = 0;
-  for (CGAL::Orientation o : orientations)
-    if (o == (clockwise ? CGAL::POSITIVE : CGAL::NEGATIVE))
-      ++flipped;
+  const std::size_t flipped = std::size_t(std::count(orientations.begin(), orientations.end(),
+                                                     clockwise ? CGAL::POSITIVE : CGAL::NEGATIVE));
   if (flipped != 0)
     return fail(Remesh_status::flipped_parameterization,
                 ": " + std::to_string(flipped) + " of " + std::to_string(orientations.size()));
-  // Degenerate uv triangles (e.g. three border vertices on one side of a square border) cover no
-  // area of the domain: point location ignores them, their neighbours cover their edges.
-  {
-    std::size_t kept = 0;
-    for (std::size_t f = 0; f < orientations.size(); ++f) {
-      if (orientations[f] == CGAL::COLLINEAR) {
-        ++result.degenerate_triangles;
-        continue;
-      }
-      for (std::size_t k = 0; k < 3; ++k) {
-        uv[3 * kept + k] = uv[3 * f + k];
-        xyz[3 * kept + k] = xyz[3 * f + k];
-      }
-      ++kept;
-    }
-    uv.resize(3 * kept);
-    xyz.resize(3 * kept);
-  }
+  result.degenerate_triangles = internal::drop_degenerate_uv_triangles(orientations, uv, xyz);
 
-  // The planar remesh.
   internal::Planar_remesh planar;
-  if (pattern == Remesh_pattern::quad_grid) {
-    if (resolution < 2 || resolution > 32768)
-      return fail(Remesh_status::invalid_resolution, ": quad grid of " +
-                                                         std::to_string(resolution) + " x " +
-                                                         std::to_string(resolution));
-    planar = internal::square_grid(resolution, !triangles_out);
-  } else {
-    if (resolution > 15)
-      return fail(Remesh_status::invalid_resolution,
-                  ": " + std::to_string(resolution) + " subdivision levels");
-    const std::size_t m = std::size_t(1) << resolution;
-    if (pattern == Remesh_pattern::triangle_subdivision) {
-      planar = internal::square_grid(m + 1, false);
-    } else {
-      // Largest circle centred at (1/2, 1/2) inside the domain: distance to the border edges
-      // (the edges of exactly one uv triangle).
-      double radius = std::numeric_limits<double>::infinity();
-      {
-        std::vector<std::pair<std::array<double, 4>, int>> edges;
-        for (std::size_t i = 0; i < uv.size(); ++i) {
-          const auto& p = uv[i];
-          const auto& q = uv[i % 3 == 2 ? i - 2 : i + 1];
-          // key: the ordered endpoints, so an interior edge appears twice
-          std::array<double, 4> key = p < q ? std::array<double, 4>{p[0], p[1], q[0], q[1]}
-                                            : std::array<double, 4>{q[0], q[1], p[0], p[1]};
-          edges.push_back({key, 0});
-        }
-        std::sort(edges.begin(), edges.end());
-        for (std::size_t i = 0; i < edges.size();) {
-          std::size_t j = i;
-          while (j < edges.size() && edges[j].first == edges[i].first)
-            ++j;
-          if (j - i == 1) {
-            typedef CGAL::Epick::Point_2 P;
-            const auto& e = edges[i].first;
-            radius = (std::min)(
-                radius, std::sqrt(CGAL::squared_distance(
-                            P(0.5, 0.5), CGAL::Epick::Segment_2(P(e[0], e[1]), P(e[2], e[3])))));
-          }
-          i = j;
-        }
-      }
-      const double s = radius * std::sqrt(3.0) / 2;
-      planar = internal::triangle_lattice({0.5, 0.5 - radius}, {0.5 + s, 0.5 + radius / 2},
-                                          {0.5 - s, 0.5 + radius / 2}, m);
-    }
-  }
+  std::string detail;
+  const Remesh_status planar_status =
+      internal::planar_remesh(pattern, resolution, triangles_out, uv, planar, detail);
+  if (planar_status != Remesh_status::success)
+    return fail(planar_status, detail);
 
   // Lifting.
   const internal::Parameter_domain_locator locator(std::move(uv), std::move(xyz));
-  std::vector<Vector3d> lifted(planar.points.size());
   std::size_t outside = 0;
   double max_outside = 0;
-  for (std::size_t i = 0; i < planar.points.size(); ++i) {
-    double distance = 0;
-    lifted[i] = locator.lift(planar.points[i][0], planar.points[i][1], distance);
-    if (distance > tolerance) {
-      ++outside;
-      max_outside = (std::max)(max_outside, distance);
-    } else if (distance > 0) {
-      ++result.snapped_points;
-      result.max_snap_distance = (std::max)(result.max_snap_distance, distance);
-    }
-  }
+  std::vector<Vector3d> lifted =
+      internal::lift_planar_remesh(locator, planar, tolerance, result, outside, max_outside);
   if (outside != 0)
     return fail(Remesh_status::point_outside_domain,
                 ": " + std::to_string(outside) + " of " + std::to_string(planar.points.size()) +
@@ -584,25 +654,7 @@ remesh_in_parameter_domain(const TriangleMesh& mesh, UVMap uv_map, OutputMesh& o
                              result.rejected_moves);
   internal::area_statistics(planar, lifted, result.area_ratio_after, result.area_variation_after);
 
-  // Output.
-  typedef typename boost::graph_traits<OutputMesh>::vertex_descriptor out_vertex;
-  typedef typename boost::property_map<OutputMesh, CGAL::vertex_point_t>::type Out_point_map;
-  typedef typename boost::property_traits<Out_point_map>::value_type Out_point;
-  Out_point_map out_points = get(CGAL::vertex_point, out);
-  std::vector<out_vertex> vertex_of(lifted.size());
-  for (std::size_t i = 0; i < lifted.size(); ++i) {
-    vertex_of[i] = add_vertex(out);
-    put(out_points, vertex_of[i], Out_point(lifted[i][0], lifted[i][1], lifted[i][2]));
-  }
-  std::vector<out_vertex> face;
-  for (const auto& f : planar.faces) {
-    face.clear();
-    for (std::size_t i : f)
-      face.push_back(vertex_of[i]);
-    if (clockwise)
-      std::reverse(face.begin(), face.end());
-    CGAL::Euler::add_face(face, out);
-  }
+  internal::add_lifted_remesh(planar, lifted, clockwise, out);
   if (pattern != Remesh_pattern::inscribed_triangle_subdivision) {
     result.cols = result.rows =
         pattern == Remesh_pattern::quad_grid ? resolution : (std::size_t(1) << resolution) + 1;
