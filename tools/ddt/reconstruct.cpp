@@ -436,39 +436,11 @@ void check_clough_tocher_surface_size(const Reconstruct_options& o, std::size_t 
                       o.allow_large_output);
 }
 
-} // namespace
+typedef Mesh::Property_map<Vertex_index, Point_2> UV_map;
 
-int reconstruct_command(const std::vector<std::string>& args) {
-  for (const std::string& arg : args)
-    if (arg == "--help" || arg == "-h") {
-      std::cout << reconstruct_usage_text;
-      return 0;
-    }
-  const Reconstruct_options o = parse_reconstruct_options(args);
-  Stages stages(o.quiet);
-  Json_object report;
-  report.add("command", "reconstruct").add("input", o.input);
-
-  stages.begin("read");
-  const Point_cloud<Point_3> cloud = read_point_cloud<Point_3>(o.input);
-  const std::vector<Point_3>& points = cloud.points;
-  const std::size_t n = points.size();
-  if (!o.quiet)
-    note_unused_input(o.input, cloud);
-  check_clough_tocher_surface_size(o, n);
-  // read before the pipeline runs, so that a bad reference fails in seconds, not after minutes
-  const std::optional<Mesh> reference =
-      o.reference.empty() ? std::nullopt
-                          : std::optional<Mesh>(read_reference_mesh<Mesh>(o.reference));
-  stages.end();
-  const CGAL::Bbox_3 box = CGAL::bbox_3(points.begin(), points.end());
-  report.add("samples", n)
-      .add("ignored_faces", cloud.ignored_faces)
-      .add("bounding_box_diagonal",
-           std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                     CGAL::square(box.zmax() - box.zmin())));
-
-  // (1) Meshless parameterization.
+/// (1) The meshless parameterization of the samples, reported.
+std::vector<Point_2> meshless_stage(const Reconstruct_options& o, Stages& stages,
+                                    const std::vector<Point_3>& points, Json_object& report) {
   stages.begin("meshless parameterization");
   std::vector<Point_2> uv;
   const auto meshless = DDT::meshless_parameterize<Concurrency>(
@@ -503,26 +475,21 @@ int reconstruct_command(const std::vector<std::string>& args) {
           .add("boundary_points", meshless.boundary.size())
           .add("local_triangles", meshless.number_of_local_triangles)
           .add("flipped_local_triangles", meshless.number_of_flipped_local_triangles));
+  return uv;
+}
 
-  // (2) The samples triangulated through their parameter points.
-  stages.begin("triangulation");
-  Mesh mesh;
-  const auto triangulation = DDT::triangulate_parameterized_points(points, uv, mesh);
-  if (triangulation.status != DDT::Parameter_triangulation_status::success)
-    throw Input_error(o.input, 0,
-                      std::string("triangulation of the parameter points failed (") +
-                          DDT::status_name(triangulation.status) + "): " + triangulation.message);
-  stages.end();
-  std::vector<Triangle> triangles_before = triangles_of(mesh);
+/// (3) Edge swaps of the chosen criterion on `mesh`, then the border chords swapped away: what
+/// goes into the report's `edge_swaps`. `projectors` receives the vertex normal projectors when
+/// the energy criterion computes them.
+Json_object edge_swap_stage(const Reconstruct_options& o, Stages& stages, Mesh& mesh,
+                            const std::vector<Point_3>& points,
+                            std::vector<std::array<Vector_3, 3>>& projectors) {
   Sites sites; // the samples as parametric data (for the energy and the angle measures)
   sites.mode = Mode::parametric;
   sites.points = points;
-  const double min_angle_before = min_angle_degrees(sites, triangles_before);
-
-  // (3) Edge swaps.
+  const double min_angle_before = min_angle_degrees(sites, triangles_of(mesh));
   Json_object flips;
   flips.add("criterion", name_of(o.flips, flip_names));
-  std::vector<std::array<Vector_3, 3>> projectors;
   if (o.flips != Flip_criterion::none) {
     stages.begin("edge swaps");
     DDT::Flip_statistics statistics;
@@ -566,17 +533,14 @@ int reconstruct_command(const std::vector<std::string>& args) {
   flips.add("border_chords_left", chords_left);
   flips.add("min_angle_deg_before", min_angle_before)
       .add("min_angle_deg_after", min_angle_degrees(sites, triangles_of(mesh)));
-  report.add("triangulation", Json_object()
-                                  .add("vertices", std::size_t(mesh.number_of_vertices()))
-                                  .add("triangles", std::size_t(mesh.number_of_faces()))
-                                  .add("border_vertices", triangulation.border.size())
-                                  .add("edge_swaps", flips));
-  if (!o.mesh_out.empty())
-    write_mesh(o.mesh_out, mesh);
+  return flips;
+}
 
-  // (4) Mesh parameterization through CGAL.
+/// (4) The mesh parameterization through CGAL, reported (and written with --uv-out).
+UV_map mesh_parameterization_stage(const Reconstruct_options& o, Stages& stages, Mesh& mesh,
+                                   Json_object& report) {
   stages.begin("mesh parameterization");
-  auto uv_map = mesh.add_property_map<Vertex_index, Point_2>("v:uv", Point_2(0, 0)).first;
+  UV_map uv_map = mesh.add_property_map<Vertex_index, Point_2>("v:uv", Point_2(0, 0)).first;
   const auto parameterization = DDT::parameterize_disk_mesh(
       mesh, uv_map, o.method, DDT::parameters::parameter_domain_border(o.border));
   if (parameterization.status != DDT::Mesh_parameterization_status::success &&
@@ -603,15 +567,20 @@ int reconstruct_command(const std::vector<std::string>& args) {
       planar.point(v) = Point_3(get(uv_map, v).x(), get(uv_map, v).y(), 0);
     write_mesh(o.uv_out, planar);
   }
+  return uv_map;
+}
 
-  // (5) Regular remesh in the parameter domain.
+/// (5) The regular remesh in the parameter domain, reported (and written with --remesh-out).
+DDT::Remesh_result<Point_3> remesh_stage(const Reconstruct_options& o, Stages& stages,
+                                         const Mesh& mesh, const UV_map& uv_map, std::size_t n,
+                                         Json_object& report) {
   stages.begin("remeshing");
   const std::size_t resolution = o.remesh_resolution > 0 ? o.remesh_resolution
                                  : o.remesh == DDT::Remesh_pattern::quad_grid
                                      ? default_grid_resolution(n)
                                      : 5;
   Mesh remesh;
-  const auto remeshed = DDT::remesh_in_parameter_domain(
+  DDT::Remesh_result<Point_3> remeshed = DDT::remesh_in_parameter_domain(
       mesh, uv_map, remesh, o.remesh, resolution,
       DDT::parameters::area_equalizing_iterations(o.area_smoothing));
   if (remeshed.status != DDT::Remesh_status::success)
@@ -630,71 +599,99 @@ int reconstruct_command(const std::vector<std::string>& args) {
                                 distances_json(distances_to(remesh.points(), mesh))));
   if (!o.remesh_out.empty())
     write_mesh(o.remesh_out, remesh);
+  return remeshed;
+}
 
-  // (6) The smooth surface.
+typedef DDT::Tensor_product_bspline_surface_3<K> Bspline;
+
+/// The least-squares B-spline through the samples at their mesh parameters.
+Bspline fitted_bspline(const Reconstruct_options& o, const std::vector<Point_3>& points,
+                       const UV_map& uv_map, Json_object& surface_report) {
+  const std::size_t n = points.size();
+  std::vector<std::pair<double, double>> parameters(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point_2& q = get(uv_map, Vertex_index(Mesh::size_type(i)));
+    parameters[i] = {q.x(), q.y()};
+  }
+  const std::size_t c = o.control_points > 0 ? o.control_points : default_control_points(n);
+  // Default: lambda = 1e-6 (8 h)^4 for the knot spacing h = 1 / (c - 3), i.e. 1e-6 on an
+  // 11 x 11 net and less on finer nets, so that the smoothing bias vanishes as the samples (and
+  // with them the net) densify: the surface converges to the sampled one. A fixed lambda would
+  // converge to the thin-plate smoothing spline of that lambda instead. lambda is a pure
+  // number: the residuals and the energy (over the unit parameter square) both scale like the
+  // square of the coordinates, so the fit does not depend on the extent of the cloud.
+  const double lambda =
+      o.relative_smoothing ? *o.relative_smoothing : 1e-6 * std::pow(8. / double(c - 3), 4);
+  const auto fit =
+      o.smoothing ? DDT::fit_bspline_surface<K>(parameters, points, c, c,
+                                                DDT::parameters::smoothing_weight(*o.smoothing))
+                  : DDT::fit_bspline_surface<K>(parameters, points, c, c,
+                                                DDT::parameters::relative_smoothing(lambda));
+  if (fit.status != DDT::Bspline_fit_status::success)
+    throw Input_error("B-spline fit failed: " + fit.message);
+  surface_report.add("control_points_u", c)
+      .add("control_points_v", c)
+      .add("relative_smoothing", o.smoothing ? std::nan("") : lambda)
+      .add("smoothing_weight", fit.smoothing_weight)
+      .add("rms_residual", fit.rms_residual)
+      .add("max_residual", fit.max_residual);
+  return fit.surface;
+}
+
+/// The B-spline interpolating the remesh grid.
+Bspline interpolated_bspline(const DDT::Remesh_result<Point_3>& remeshed,
+                             Json_object& surface_report) {
+  // The remesh grid is stored by rows of equal v; the spline's first parameter is u.
+  std::vector<Point_3> by_u(remeshed.grid.size());
+  for (std::size_t j = 0; j < remeshed.rows; ++j)
+    for (std::size_t i = 0; i < remeshed.cols; ++i)
+      by_u[i * remeshed.rows + j] = remeshed.grid[j * remeshed.cols + i];
+  Bspline bspline = DDT::interpolate_bspline_surface<K>(by_u, remeshed.cols, remeshed.rows);
+  surface_report.add("control_points_u", bspline.number_of_control_points_u())
+      .add("control_points_v", bspline.number_of_control_points_v());
+  return bspline;
+}
+
+/// The C1 Clough-Tocher surface of the triangulation, sampled into `surface`: the coordinates as
+/// vector-valued data whose gradients are the tangent-plane projectors of the vertex normals (as
+/// `ddt fit` does for x,y,z data).
+void clough_tocher_surface(const Reconstruct_options& o, const Mesh& mesh,
+                           const std::vector<Point_3>& points,
+                           std::vector<std::array<Vector_3, 3>>& projectors, Mesh& surface,
+                           Json_object& surface_report) {
+  vertex_normal_projectors(mesh, projectors);
+  const std::vector<std::array<double, 3>> coordinates = coordinates_of(points);
+  typedef DDT::Clough_tocher_interpolant_3<Mesh, Mesh_row_map<std::array<double, 3>>,
+                                           Mesh_row_map<std::array<Vector_3, 3>>>
+      Interpolant;
+  const Interpolant interpolant(mesh, Mesh_row_map<std::array<double, 3>>{&coordinates},
+                                Mesh_row_map<std::array<Vector_3, 3>>{&projectors});
+  interpolant.sample(surface, o.surface_samples);
+  surface_report.add("thin_plate_energy", parametric_mesh_energy(mesh, projectors))
+      .add("subdivisions", o.surface_samples);
+}
+
+/// (6) The smooth surface, sampled into `surface` (written with --surface-out, its control net
+/// with --control-net-out).
+Mesh smooth_surface_stage(const Reconstruct_options& o, Stages& stages, const Mesh& mesh,
+                          const std::vector<Point_3>& points, const UV_map& uv_map,
+                          const DDT::Remesh_result<Point_3>& remeshed,
+                          std::vector<std::array<Vector_3, 3>>& projectors,
+                          Json_object& surface_report) {
   stages.begin("smooth surface");
   Mesh surface;
-  Json_object surface_report;
   surface_report.add("kind", name_of(o.surface, surface_names));
-  typedef DDT::Tensor_product_bspline_surface_3<K> Bspline;
   std::optional<Bspline> bspline;
-  if (o.surface == Surface_kind::bspline_fit) {
-    std::vector<std::pair<double, double>> parameters(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Point_2& q = get(uv_map, Vertex_index(Mesh::size_type(i)));
-      parameters[i] = {q.x(), q.y()};
-    }
-    const std::size_t c = o.control_points > 0 ? o.control_points : default_control_points(n);
-    // Default: lambda = 1e-6 (8 h)^4 for the knot spacing h = 1 / (c - 3), i.e. 1e-6 on an
-    // 11 x 11 net and less on finer nets, so that the smoothing bias vanishes as the samples (and
-    // with them the net) densify: the surface converges to the sampled one. A fixed lambda would
-    // converge to the thin-plate smoothing spline of that lambda instead. lambda is a pure
-    // number: the residuals and the energy (over the unit parameter square) both scale like the
-    // square of the coordinates, so the fit does not depend on the extent of the cloud.
-    const double lambda =
-        o.relative_smoothing ? *o.relative_smoothing : 1e-6 * std::pow(8. / double(c - 3), 4);
-    const auto fit =
-        o.smoothing ? DDT::fit_bspline_surface<K>(parameters, points, c, c,
-                                                  DDT::parameters::smoothing_weight(*o.smoothing))
-                    : DDT::fit_bspline_surface<K>(parameters, points, c, c,
-                                                  DDT::parameters::relative_smoothing(lambda));
-    if (fit.status != DDT::Bspline_fit_status::success)
-      throw Input_error("B-spline fit failed: " + fit.message);
-    bspline = fit.surface;
-    surface_report.add("control_points_u", c)
-        .add("control_points_v", c)
-        .add("relative_smoothing", o.smoothing ? std::nan("") : lambda)
-        .add("smoothing_weight", fit.smoothing_weight)
-        .add("rms_residual", fit.rms_residual)
-        .add("max_residual", fit.max_residual);
-  } else if (o.surface == Surface_kind::bspline_interpolation) {
-    // The remesh grid is stored by rows of equal v; the spline's first parameter is u.
-    std::vector<Point_3> by_u(remeshed.grid.size());
-    for (std::size_t j = 0; j < remeshed.rows; ++j)
-      for (std::size_t i = 0; i < remeshed.cols; ++i)
-        by_u[i * remeshed.rows + j] = remeshed.grid[j * remeshed.cols + i];
-    bspline = DDT::interpolate_bspline_surface<K>(by_u, remeshed.cols, remeshed.rows);
-    surface_report.add("control_points_u", bspline->number_of_control_points_u())
-        .add("control_points_v", bspline->number_of_control_points_v());
-  }
+  if (o.surface == Surface_kind::bspline_fit)
+    bspline = fitted_bspline(o, points, uv_map, surface_report);
+  else if (o.surface == Surface_kind::bspline_interpolation)
+    bspline = interpolated_bspline(remeshed, surface_report);
   if (bspline) {
     bspline->sample(surface, o.surface_samples, o.surface_samples);
     surface_report.add("thin_plate_energy", bspline->simplified_thin_plate_energy())
         .add("samples_per_side", o.surface_samples);
   } else {
-    // The C1 Clough-Tocher surface of the triangulation: the coordinates as vector-valued data
-    // whose gradients are the tangent-plane projectors of the vertex normals (as `ddt fit`
-    // does for x,y,z data).
-    vertex_normal_projectors(mesh, projectors);
-    const std::vector<std::array<double, 3>> coordinates = coordinates_of(points);
-    typedef DDT::Clough_tocher_interpolant_3<Mesh, Mesh_row_map<std::array<double, 3>>,
-                                             Mesh_row_map<std::array<Vector_3, 3>>>
-        Interpolant;
-    const Interpolant interpolant(mesh, Mesh_row_map<std::array<double, 3>>{&coordinates},
-                                  Mesh_row_map<std::array<Vector_3, 3>>{&projectors});
-    interpolant.sample(surface, o.surface_samples);
-    surface_report.add("thin_plate_energy", parametric_mesh_energy(mesh, projectors))
-        .add("subdivisions", o.surface_samples);
+    clough_tocher_surface(o, mesh, points, projectors, surface, surface_report);
   }
   stages.end();
   surface_report.add("vertices", std::size_t(surface.number_of_vertices()))
@@ -706,8 +703,15 @@ int reconstruct_command(const std::vector<std::string>& args) {
     bspline->control_net(net);
     write_mesh(o.control_net_out, net);
   }
+  return surface;
+}
 
-  // Distances of the samples to the (sampled) smooth surface, and to a reference surface.
+/// Distances of the samples to the (sampled) smooth surface, and to and from a reference
+/// surface; a non-finite distance is an error.
+Distances distances_stage(const Reconstruct_options& o, Stages& stages,
+                          const std::vector<Point_3>& points, const Mesh& surface,
+                          const std::optional<Mesh>& reference, Json_object& surface_report,
+                          Json_object& report) {
   stages.begin("distances");
   const Distances to_surface = distances_to(points, surface);
   // success means finite: a surface with a non-finite point is a failure, not a result
@@ -726,6 +730,70 @@ int reconstruct_command(const std::vector<std::string>& args) {
                                      distances_json(distances_to(reference->points(), surface))));
   }
   stages.end();
+  return to_surface;
+}
+
+} // namespace
+
+int reconstruct_command(const std::vector<std::string>& args) {
+  for (const std::string& arg : args)
+    if (arg == "--help" || arg == "-h") {
+      std::cout << reconstruct_usage_text;
+      return 0;
+    }
+  const Reconstruct_options o = parse_reconstruct_options(args);
+  Stages stages(o.quiet);
+  Json_object report;
+  report.add("command", "reconstruct").add("input", o.input);
+
+  stages.begin("read");
+  const Point_cloud<Point_3> cloud = read_point_cloud<Point_3>(o.input);
+  const std::vector<Point_3>& points = cloud.points;
+  const std::size_t n = points.size();
+  if (!o.quiet)
+    note_unused_input(o.input, cloud);
+  check_clough_tocher_surface_size(o, n);
+  // read before the pipeline runs, so that a bad reference fails in seconds, not after minutes
+  const std::optional<Mesh> reference =
+      o.reference.empty() ? std::nullopt
+                          : std::optional<Mesh>(read_reference_mesh<Mesh>(o.reference));
+  stages.end();
+  const CGAL::Bbox_3 box = CGAL::bbox_3(points.begin(), points.end());
+  report.add("samples", n)
+      .add("ignored_faces", cloud.ignored_faces)
+      .add("bounding_box_diagonal",
+           std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                     CGAL::square(box.zmax() - box.zmin())));
+
+  const std::vector<Point_2> uv = meshless_stage(o, stages, points, report);
+
+  // (2) The samples triangulated through their parameter points.
+  stages.begin("triangulation");
+  Mesh mesh;
+  const auto triangulation = DDT::triangulate_parameterized_points(points, uv, mesh);
+  if (triangulation.status != DDT::Parameter_triangulation_status::success)
+    throw Input_error(o.input, 0,
+                      std::string("triangulation of the parameter points failed (") +
+                          DDT::status_name(triangulation.status) + "): " + triangulation.message);
+  stages.end();
+
+  std::vector<std::array<Vector_3, 3>> projectors;
+  const Json_object flips = edge_swap_stage(o, stages, mesh, points, projectors);
+  report.add("triangulation", Json_object()
+                                  .add("vertices", std::size_t(mesh.number_of_vertices()))
+                                  .add("triangles", std::size_t(mesh.number_of_faces()))
+                                  .add("border_vertices", triangulation.border.size())
+                                  .add("edge_swaps", flips));
+  if (!o.mesh_out.empty())
+    write_mesh(o.mesh_out, mesh);
+
+  const UV_map uv_map = mesh_parameterization_stage(o, stages, mesh, report);
+  const DDT::Remesh_result<Point_3> remeshed = remesh_stage(o, stages, mesh, uv_map, n, report);
+  Json_object surface_report;
+  const Mesh surface =
+      smooth_surface_stage(o, stages, mesh, points, uv_map, remeshed, projectors, surface_report);
+  const Distances to_surface =
+      distances_stage(o, stages, points, surface, reference, surface_report, report);
   report.add("seconds", stages.seconds()).add("peak_memory_mb", stages.memory());
 
   if (!o.report.empty())
