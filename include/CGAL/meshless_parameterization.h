@@ -176,6 +176,345 @@ CGAL_DDT_PACKAGE_PARAMETER(boundary_parameters, Meshless_boundary_parameters)
 CGAL_DDT_PACKAGE_PARAMETER(meshless_linear_solver, Meshless_linear_solver)
 } // namespace parameters
 
+namespace internal {
+
+typedef Meshless_parameterization_status Meshless_status;
+
+inline std::string meshless_point_name(std::size_t i) { return "point " + std::to_string(i); }
+
+/// The input points in double, through the named parameters' point map and the coordinate
+/// functors of their geometric traits.
+template <class PointRange, class NamedParameters>
+std::vector<Meshless_kernel::Point_3> meshless_input_points(const PointRange& points,
+                                                            const NamedParameters& np) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef typename std::iterator_traits<typename PointRange::const_iterator>::value_type Item;
+  typedef CGAL::Identity_property_map<Item> Default_point_map;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+      CGAL::internal_np::point_t, NamedParameters, Default_point_map>::type Point_map;
+  typedef typename boost::property_traits<Point_map>::value_type Input_point;
+  typedef typename CGAL::Kernel_traits<Input_point>::Kernel Default_traits;
+  typedef
+      typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::geom_traits_t,
+                                                         NamedParameters, Default_traits>::type Gt;
+  const Point_map point_map =
+      choose_parameter<Default_point_map>(get_parameter(np, CGAL::internal_np::point_map));
+  const Gt gt = choose_parameter<Gt>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const auto x = gt.compute_x_3_object();
+  const auto y = gt.compute_y_3_object();
+  const auto z = gt.compute_z_3_object();
+  std::vector<Meshless_kernel::Point_3> p;
+  for (const auto& item : points) {
+    const Input_point& q = get(point_map, item);
+    p.emplace_back(CGAL::to_double(x(q)), CGAL::to_double(y(q)), CGAL::to_double(z(q)));
+  }
+  return p;
+}
+
+/// The ring weights a weight kind uses (none for the distance weights).
+inline Meshless_ring_weights ring_weights_of(Meshless_weights kind) {
+  return kind == Meshless_weights::shape_preserving ? Meshless_ring_weights::shape_preserving
+         : kind == Meshless_weights::mean_value     ? Meshless_ring_weights::mean_value
+                                                    : Meshless_ring_weights::none;
+}
+
+/// The parameters of the boundary loop: the given ones (false if one is not finite), or the loop
+/// placed on the circle or the square by chord length.
+inline bool boundary_parameters(const std::vector<std::pair<double, double>>& given_uv,
+                                const std::vector<Meshless_kernel::Point_3>& p,
+                                const std::vector<std::size_t>& loop, bool square,
+                                std::vector<std::array<double, 2>>& boundary_uv) {
+  if (given_uv.empty()) {
+    boundary_uv = place_boundary(p, loop, square);
+    return true;
+  }
+  for (const auto& q : given_uv) {
+    if (!std::isfinite(q.first) || !std::isfinite(q.second))
+      return false;
+    boundary_uv.push_back({{q.first, q.second}});
+  }
+  return true;
+}
+
+/// Refuses too few, non-finite, duplicate or collinear points.
+inline Meshless_status validate_meshless_points(const std::vector<Meshless_kernel::Point_3>& p,
+                                                std::string& message) {
+  const std::size_t n = p.size();
+  if (n < 4) {
+    message = std::to_string(n) + " points given, at least 4 needed";
+    return Meshless_status::too_few_points;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(p[i].x()) || !std::isfinite(p[i].y()) || !std::isfinite(p[i].z())) {
+      message = meshless_point_name(i) + " has a NaN or infinite coordinate";
+      return Meshless_status::invalid_point;
+    }
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i)
+    order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return p[a] < p[b] || (p[a] == p[b] && a < b); });
+  for (std::size_t k = 0; k + 1 < n; ++k)
+    if (p[order[k]] == p[order[k + 1]]) {
+      message = meshless_point_name(order[k]) + " and " + meshless_point_name(order[k + 1]) +
+                " are equal";
+      return Meshless_status::duplicate_points;
+    }
+  bool collinear = true;
+  for (std::size_t i = 2; i < n && collinear; ++i)
+    collinear = CGAL::collinear(p[0], p[1], p[i]);
+  if (collinear) {
+    message = "all points lie on one line";
+    return Meshless_status::collinear_points;
+  }
+  return Meshless_status::success;
+}
+
+/// The k nearest neighbours (or those within `radius`) of every point, at least 3 each, and
+/// their symmetrized graph, which must be connected.
+template <class ConcurrencyTag>
+Meshless_status
+meshless_neighbourhood_graph(const Meshless_point_search& search, std::size_t n, std::size_t k,
+                             double radius, Meshless_index_lists& neighbors,
+                             Meshless_index_lists& adjacency, std::string& message) {
+  neighbors = meshless_neighbours<ConcurrencyTag>(search, n, k, radius);
+  for (std::size_t i = 0; i < n; ++i)
+    if (neighbors.size(i) < 3) {
+      message = meshless_point_name(i) + " has " + std::to_string(neighbors.size(i)) +
+                " neighbours within neighbor_radius, at least 3 needed";
+      return Meshless_status::too_few_neighbours;
+    }
+  adjacency = symmetrized(neighbors);
+  std::size_t first = 0;
+  const std::size_t count = reached_from_first_point(adjacency, first);
+  if (count < n) {
+    message = "the neighbourhood graph is not connected: " + meshless_point_name(first) +
+              " is not connected to point 0 (" + std::to_string(n - count) + " points unreached)";
+    return Meshless_status::disconnected_neighbourhood_graph;
+  }
+  return Meshless_status::success;
+}
+
+/// Checks the user's boundary loop (and its parameters, if any) against the n points.
+inline Meshless_status check_given_boundary(const std::vector<std::size_t>& given_loop,
+                                            const std::vector<std::pair<double, double>>& given_uv,
+                                            std::size_t n, std::string& message) {
+  if (given_loop.size() < 3) {
+    message =
+        "boundary_points has " + std::to_string(given_loop.size()) + " points, at least 3 needed";
+    return Meshless_status::invalid_boundary;
+  }
+  std::vector<char> seen(n, 0);
+  for (std::size_t i : given_loop) {
+    if (i >= n) {
+      message = "boundary_points contains index " + std::to_string(i) + " >= " + std::to_string(n);
+      return Meshless_status::invalid_boundary;
+    }
+    if (seen[i]) {
+      message = "boundary_points repeats " + meshless_point_name(i);
+      return Meshless_status::invalid_boundary;
+    }
+    seen[i] = 1;
+  }
+  if (!given_uv.empty() && given_uv.size() != given_loop.size()) {
+    message = "boundary_parameters has " + std::to_string(given_uv.size()) +
+              " entries, boundary_points " + std::to_string(given_loop.size());
+    return Meshless_status::invalid_boundary;
+  }
+  return Meshless_status::success;
+}
+
+/// The boundary loop found by the advancing front: the longest border loop, refused if it is
+/// short for the area (a closed surface with a gap) or if other large loops exist (holes,
+/// several components); oriented so that the largest coordinate of its vector area is positive.
+/// `other_candidates` receives the number of points on the other (small) loops.
+inline Meshless_status automatic_boundary(const std::vector<Meshless_kernel::Point_3>& p,
+                                          std::vector<std::size_t>& loop,
+                                          std::size_t& other_candidates, std::string& message) {
+  double surface_area = 0;
+  const std::vector<std::vector<std::size_t>> loops = advancing_front_border_loops(p, surface_area);
+  if (loops.empty()) {
+    message = "the surface reconstructed from the points has no border (a closed surface?); "
+              "pass boundary_points";
+    return Meshless_status::boundary_not_found;
+  }
+  // A disk-like surface has a border of length L with L^2 comparable to its area A (4 pi for a
+  // plane disk, 2 pi for a hemisphere); a closed surface with a gap in its sampling has a short
+  // border loop for its area.
+  double length = 0;
+  for (std::size_t k = 0; k < loops[0].size(); ++k)
+    length += std::sqrt(CGAL::to_double(
+        CGAL::squared_distance(p[loops[0][k]], p[loops[0][(k + 1) % loops[0].size()]])));
+  if (length * length < surface_area) {
+    message = "the longest border loop (" + std::to_string(loops[0].size()) + " points, length " +
+              std::to_string(length) + ") is short for the area of the surface (" +
+              std::to_string(surface_area) +
+              "): a closed surface with a gap in its sampling? pass boundary_points";
+    return Meshless_status::boundary_not_found;
+  }
+  // The longest loop is the boundary. Another loop of at least 5 points and a quarter of the
+  // boundary's is a hole or another component; smaller ones are gaps in the reconstruction
+  // (their points are interior).
+  const std::size_t longest = 0;
+  std::string others;
+  std::size_t candidates = 0;
+  for (std::size_t l = 0; l < loops.size(); ++l) {
+    candidates += loops[l].size();
+    if (l != longest && loops[l].size() >= 5 && 4 * loops[l].size() >= loops[longest].size())
+      others += (others.empty() ? "" : ", ") + std::to_string(loops[l].size()) + " (from " +
+                meshless_point_name(loops[l].front()) + ")";
+  }
+  if (!others.empty()) {
+    message = "besides the boundary loop of " + std::to_string(loops[longest].size()) +
+              " points there are border loops of " + others +
+              " points: holes or several components? pass boundary_points";
+    return Meshless_status::boundary_not_found;
+  }
+  loop = loops[longest];
+  other_candidates = candidates - loop.size();
+  // Orientation rule: the largest coordinate of the vector area is positive.
+  const std::array<double, 3> area = vector_area(p, loop);
+  std::size_t largest = 0;
+  for (std::size_t c = 1; c < 3; ++c)
+    if (std::abs(area[c]) > std::abs(area[largest]))
+      largest = c;
+  if (area[largest] < 0)
+    std::reverse(loop.begin() + 1, loop.end());
+  return Meshless_status::success;
+}
+
+/// Rings from 2k, 4k, 8k nearest neighbours for the non-boundary points whose ring is open
+/// (one-sided neighbourhoods, e.g. next to a sparser region), until the ring closes (few points:
+/// sequential).
+inline std::map<std::size_t, Meshless_local_ring>
+enlarged_open_rings(const std::vector<Meshless_kernel::Point_3>& p,
+                    const Meshless_point_search& search, const Meshless_index_lists& neighbors,
+                    const Meshless_rings& rings, const std::vector<char>& on_boundary) {
+  const std::size_t n = p.size();
+  std::map<std::size_t, Meshless_local_ring> enlarged_rings;
+  std::vector<std::size_t> more;
+  Meshless_local_ring enlarged;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (on_boundary[i] || rings.closed[i])
+      continue;
+    for (std::size_t count = 2 * neighbors.size(i);; count *= 2) {
+      search.nearest(i, std::min(count, n - 1), more);
+      if (compute_local_ring(p, i, more, enlarged) && enlarged.closed) {
+        enlarged_rings[i] = enlarged;
+        break;
+      }
+      if (count >= 8 * neighbors.size(i) || count >= n - 1)
+        break;
+    }
+  }
+  return enlarged_rings;
+}
+
+/// The weights of the non-boundary points in compressed rows: their (enlarged) rings' weights for
+/// the ring weight kinds, else (or when those are not finite and positive) distance weights over
+/// the neighbours. Returns the number of points that fell back to distance weights.
+inline std::size_t
+meshless_weight_rows(const std::vector<Meshless_kernel::Point_3>& p, Meshless_weights weights_kind,
+                     double power, const Meshless_index_lists& neighbors,
+                     const Meshless_rings& rings,
+                     const std::map<std::size_t, Meshless_local_ring>& enlarged_rings,
+                     const std::vector<char>& on_boundary, Meshless_index_lists& row_points,
+                     std::vector<double>& row_weights) {
+  const bool ring_weights = weights_kind == Meshless_weights::shape_preserving ||
+                            weights_kind == Meshless_weights::mean_value;
+  std::size_t fallback = 0;
+  std::vector<double> w;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!on_boundary[i]) {
+      const auto enlarged = enlarged_rings.find(i);
+      bool ok = false;
+      if (enlarged != enlarged_rings.end()) {
+        const Meshless_local_ring& r = enlarged->second;
+        ok = ring_weights &&
+             finite_positive_ring_weights(weights_kind == Meshless_weights::shape_preserving
+                                              ? Meshless_ring_weights::shape_preserving
+                                              : Meshless_ring_weights::mean_value,
+                                          r.ring_coordinates, w);
+        if (ok) {
+          row_points.items.insert(row_points.items.end(), r.ring.begin(), r.ring.end());
+          row_weights.insert(row_weights.end(), w.begin(), w.end());
+        }
+      } else if (ring_weights && rings.has_weights[i]) {
+        ok = true;
+        const std::size_t first = rings.points.offsets[i], last = rings.points.offsets[i + 1];
+        row_points.items.insert(row_points.items.end(), rings.points.items.begin() + first,
+                                rings.points.items.begin() + last);
+        row_weights.insert(row_weights.end(), rings.weights.begin() + first,
+                           rings.weights.begin() + last);
+      }
+      if (ring_weights && !ok)
+        ++fallback;
+      if (!ok)
+        append_distance_weights(p, i, neighbors.begin(i), neighbors.end(i),
+                                weights_kind == Meshless_weights::uniform            ? 0.
+                                : weights_kind == Meshless_weights::inverse_distance ? power
+                                                                                     : 1.,
+                                row_points.items, row_weights);
+    }
+    row_points.offsets.push_back(row_points.items.size());
+  }
+  return fallback;
+}
+
+/// Quality: the local planes oriented consistently (propagated along the neighbourhood graph,
+/// then turned to the boundary's vector area), and every local triangle of a non-boundary point
+/// checked against the orientation of the uv boundary: counted in `result`.
+inline void count_flipped_local_triangles(
+    const std::vector<Meshless_kernel::Point_3>& p, const Meshless_index_lists& adjacency,
+    Meshless_rings& rings, const std::map<std::size_t, Meshless_local_ring>& enlarged_rings,
+    const std::vector<std::size_t>& loop, const std::vector<std::array<double, 2>>& boundary_uv,
+    const std::vector<char>& on_boundary, const std::vector<std::array<double, 2>>& solution,
+    Meshless_parameterization_result& result) {
+  typedef Meshless_kernel IK;
+  const std::size_t n = p.size();
+  std::vector<std::array<double, 3>> normals = std::move(rings.normals);
+  for (const auto& e : enlarged_rings)
+    normals[e.first] = e.second.normal;
+  std::vector<int> sign = propagated_normal_signs(adjacency, normals);
+  const std::array<double, 3> area = vector_area(p, loop);
+  double alignment = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    alignment += sign[i] * dot(normals[i], area);
+  if (alignment < 0)
+    for (int& s : sign)
+      s = -s;
+  double uv_area = 0;
+  for (std::size_t a = 0; a < boundary_uv.size(); ++a) {
+    const auto& b0 = boundary_uv[a];
+    const auto& b1 = boundary_uv[(a + 1) % boundary_uv.size()];
+    uv_area += b0[0] * b1[1] - b0[1] * b1[0];
+  }
+  const int uv_sign = uv_area >= 0 ? 1 : -1;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (on_boundary[i])
+      continue;
+    const auto enlarged = enlarged_rings.find(i);
+    const bool found = enlarged != enlarged_rings.end();
+    const std::size_t* ring = found ? enlarged->second.ring.data() : rings.points.begin(i);
+    const std::size_t d = found ? enlarged->second.ring.size() : rings.points.size(i);
+    const bool closed = found ? enlarged->second.closed : rings.closed[i] != 0;
+    const std::size_t triangles = closed ? d : d - 1;
+    const IK::Point_2 ui(solution[i][0], solution[i][1]);
+    for (std::size_t a = 0; a < triangles; ++a) {
+      const auto& s0 = solution[ring[a]];
+      const auto& s1 = solution[ring[(a + 1) % d]];
+      const CGAL::Orientation o2 =
+          CGAL::orientation(ui, IK::Point_2(s0[0], s0[1]), IK::Point_2(s1[0], s1[1]));
+      ++result.number_of_local_triangles;
+      if (int(o2) != sign[i] * uv_sign)
+        ++result.number_of_flipped_local_triangles;
+    }
+  }
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgDataDependentTriangulationPipeline
 
@@ -271,20 +610,8 @@ meshless_parameterize(const PointRange& points, std::vector<Point_2>& uv,
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   typedef internal::Meshless_kernel IK;
-  typedef typename std::iterator_traits<typename PointRange::const_iterator>::value_type Item;
-  typedef CGAL::Identity_property_map<Item> Default_point_map;
-  typedef typename CGAL::internal_np::Lookup_named_param_def<
-      CGAL::internal_np::point_t, NamedParameters, Default_point_map>::type Point_map;
-  typedef typename boost::property_traits<Point_map>::value_type Input_point;
-  typedef typename CGAL::Kernel_traits<Input_point>::Kernel Default_traits;
-  typedef
-      typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::geom_traits_t,
-                                                         NamedParameters, Default_traits>::type Gt;
   typedef Meshless_parameterization_status Status;
 
-  const Point_map point_map =
-      choose_parameter<Default_point_map>(get_parameter(np, CGAL::internal_np::point_map));
-  const Gt gt = choose_parameter<Gt>(get_parameter(np, CGAL::internal_np::geom_traits));
   const std::size_t requested_k =
       choose_parameter(get_parameter(np, internal_np::number_of_neighbours_t()), std::size_t(12));
   const double radius = choose_parameter(get_parameter(np, CGAL::internal_np::neighbor_radius), 0.);
@@ -305,47 +632,20 @@ meshless_parameterize(const PointRange& points, std::vector<Point_2>& uv,
 
   Meshless_parameterization_result result;
   uv.clear();
-  auto fail = [&](Status s, const std::string& message) {
+  std::string message;
+  auto fail = [&](Status s, const std::string& why) {
     result.status = s;
-    result.message = message;
+    result.message = why;
     uv.clear();
     return result;
   };
-  auto name = [](std::size_t i) { return "point " + std::to_string(i); };
 
   // --- Input validation.
-  std::vector<IK::Point_3> p;
-  {
-    const auto x = gt.compute_x_3_object();
-    const auto y = gt.compute_y_3_object();
-    const auto z = gt.compute_z_3_object();
-    for (const auto& item : points) {
-      const Input_point& q = get(point_map, item);
-      p.emplace_back(CGAL::to_double(x(q)), CGAL::to_double(y(q)), CGAL::to_double(z(q)));
-    }
-  }
+  const std::vector<IK::Point_3> p = internal::meshless_input_points(points, np);
   const std::size_t n = p.size();
-  if (n < 4)
-    return fail(Status::too_few_points, std::to_string(n) + " points given, at least 4 needed");
-  for (std::size_t i = 0; i < n; ++i)
-    if (!std::isfinite(p[i].x()) || !std::isfinite(p[i].y()) || !std::isfinite(p[i].z()))
-      return fail(Status::invalid_point, name(i) + " has a NaN or infinite coordinate");
-  {
-    std::vector<std::size_t> order(n);
-    for (std::size_t i = 0; i < n; ++i)
-      order[i] = i;
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return p[a] < p[b] || (p[a] == p[b] && a < b); });
-    for (std::size_t k = 0; k + 1 < n; ++k)
-      if (p[order[k]] == p[order[k + 1]])
-        return fail(Status::duplicate_points,
-                    name(order[k]) + " and " + name(order[k + 1]) + " are equal");
-    bool collinear = true;
-    for (std::size_t i = 2; i < n && collinear; ++i)
-      collinear = CGAL::collinear(p[0], p[1], p[i]);
-    if (collinear)
-      return fail(Status::collinear_points, "all points lie on one line");
-  }
+  Status status = internal::validate_meshless_points(p, message);
+  if (status != Status::success)
+    return fail(status, message);
   if (radius <= 0 && requested_k < 3)
     return fail(Status::too_few_neighbours, "number_of_neighbours is " +
                                                 std::to_string(requested_k) +
@@ -355,257 +655,71 @@ meshless_parameterize(const PointRange& points, std::vector<Point_2>& uv,
   // --- Neighbourhoods: kd-tree over point indices, then the symmetrized graph (connectivity
   // and normal propagation).
   const internal::Meshless_point_search search(p);
-  internal::Meshless_index_lists neighbors =
-      internal::meshless_neighbours<ConcurrencyTag>(search, n, k, radius);
-  for (std::size_t i = 0; i < n; ++i)
-    if (neighbors.size(i) < 3)
-      return fail(Status::too_few_neighbours,
-                  name(i) + " has " + std::to_string(neighbors.size(i)) +
-                      " neighbours within neighbor_radius, at least 3 needed");
-  const internal::Meshless_index_lists adjacency = internal::symmetrized(neighbors);
-  {
-    std::size_t first = 0;
-    const std::size_t count = internal::reached_from_first_point(adjacency, first);
-    if (count < n)
-      return fail(Status::disconnected_neighbourhood_graph,
-                  "the neighbourhood graph is not connected: " + name(first) +
-                      " is not connected to point 0 (" + std::to_string(n - count) +
-                      " points unreached)");
-  }
+  internal::Meshless_index_lists neighbors, adjacency;
+  status = internal::meshless_neighbourhood_graph<ConcurrencyTag>(search, n, k, radius, neighbors,
+                                                                  adjacency, message);
+  if (status != Status::success)
+    return fail(status, message);
 
   // --- Local rings, with their weights for the ring weight kinds.
-  const bool ring_weights = weights_kind == Meshless_weights::shape_preserving ||
-                            weights_kind == Meshless_weights::mean_value;
   internal::Meshless_rings rings;
   {
-    const internal::Meshless_ring_weights kind =
-        !ring_weights ? internal::Meshless_ring_weights::none
-        : weights_kind == Meshless_weights::shape_preserving
-            ? internal::Meshless_ring_weights::shape_preserving
-            : internal::Meshless_ring_weights::mean_value;
-    const std::size_t degenerate =
-        internal::meshless_rings<ConcurrencyTag>(p, neighbors, kind, rings);
+    const std::size_t degenerate = internal::meshless_rings<ConcurrencyTag>(
+        p, neighbors, internal::ring_weights_of(weights_kind), rings);
     if (degenerate < n)
       return fail(Status::degenerate_neighbourhood,
-                  "the neighbours of " + name(degenerate) +
+                  "the neighbours of " + internal::meshless_point_name(degenerate) +
                       " are collinear in its least-squares plane");
   }
 
   // --- Boundary loop and its parameters.
-  std::vector<std::array<double, 2>> boundary_uv;
-  std::vector<std::size_t> loop;
-  if (!given_loop.empty() || !given_uv.empty()) {
-    if (given_loop.size() < 3)
-      return fail(Status::invalid_boundary, "boundary_points has " +
-                                                std::to_string(given_loop.size()) +
-                                                " points, at least 3 needed");
-    std::vector<char> seen(n, 0);
-    for (std::size_t i : given_loop) {
-      if (i >= n)
-        return fail(Status::invalid_boundary, "boundary_points contains index " +
-                                                  std::to_string(i) + " >= " + std::to_string(n));
-      if (seen[i])
-        return fail(Status::invalid_boundary, "boundary_points repeats " + name(i));
-      seen[i] = 1;
-    }
-    if (!given_uv.empty() && given_uv.size() != given_loop.size())
-      return fail(Status::invalid_boundary,
-                  "boundary_parameters has " + std::to_string(given_uv.size()) +
-                      " entries, boundary_points " + std::to_string(given_loop.size()));
-    loop = given_loop;
-  } else {
-    double surface_area = 0;
-    const std::vector<std::vector<std::size_t>> loops =
-        internal::advancing_front_border_loops(p, surface_area);
-    if (loops.empty())
-      return fail(Status::boundary_not_found,
-                  "the surface reconstructed from the points has no border (a closed surface?); "
-                  "pass boundary_points");
-    // A disk-like surface has a border of length L with L^2 comparable to its area A (4 pi for a
-    // plane disk, 2 pi for a hemisphere); a closed surface with a gap in its sampling has a short
-    // border loop for its area.
-    double length = 0;
-    for (std::size_t k = 0; k < loops[0].size(); ++k)
-      length += std::sqrt(CGAL::to_double(
-          CGAL::squared_distance(p[loops[0][k]], p[loops[0][(k + 1) % loops[0].size()]])));
-    if (length * length < surface_area)
-      return fail(Status::boundary_not_found,
-                  "the longest border loop (" + std::to_string(loops[0].size()) +
-                      " points, length " + std::to_string(length) +
-                      ") is short for the area of the surface (" + std::to_string(surface_area) +
-                      "): a closed surface with a gap in its sampling? pass boundary_points");
-    // The longest loop is the boundary. Another loop of at least 5 points and a quarter of the
-    // boundary's is a hole or another component; smaller ones are gaps in the reconstruction
-    // (their points are interior).
-    const std::size_t longest = 0;
-    std::string others;
-    std::size_t candidates = 0;
-    for (std::size_t l = 0; l < loops.size(); ++l) {
-      candidates += loops[l].size();
-      if (l != longest && loops[l].size() >= 5 && 4 * loops[l].size() >= loops[longest].size())
-        others += (others.empty() ? "" : ", ") + std::to_string(loops[l].size()) + " (from " +
-                  name(loops[l].front()) + ")";
-    }
-    if (!others.empty())
-      return fail(Status::boundary_not_found,
-                  "besides the boundary loop of " + std::to_string(loops[longest].size()) +
-                      " points there are border loops of " + others +
-                      " points: holes or several components? pass boundary_points");
-    loop = loops[longest];
-    result.number_of_other_boundary_candidates = candidates - loop.size();
-    // Orientation rule: the largest coordinate of the vector area is positive.
-    const std::array<double, 3> area = internal::vector_area(p, loop);
-    std::size_t largest = 0;
-    for (std::size_t c = 1; c < 3; ++c)
-      if (std::abs(area[c]) > std::abs(area[largest]))
-        largest = c;
-    if (area[largest] < 0)
-      std::reverse(loop.begin() + 1, loop.end());
-  }
+  std::vector<std::size_t> loop = given_loop;
+  status = !given_loop.empty() || !given_uv.empty()
+               ? internal::check_given_boundary(given_loop, given_uv, n, message)
+               : internal::automatic_boundary(p, loop, result.number_of_other_boundary_candidates,
+                                              message);
+  if (status != Status::success)
+    return fail(status, message);
   result.boundary = loop;
-  if (!given_uv.empty()) {
-    for (const auto& q : given_uv) {
-      if (!std::isfinite(q.first) || !std::isfinite(q.second))
-        return fail(Status::invalid_boundary, "boundary_parameters has a non-finite entry");
-      boundary_uv.push_back({{q.first, q.second}});
-    }
-  } else {
-    boundary_uv = internal::place_boundary(p, loop, domain == Parameter_domain_border::square);
-  }
-
-  // --- Non-boundary points with an open ring (one-sided neighbourhoods, e.g. next to a sparser
-  // region) get rings from 2k, 4k, 8k nearest neighbours until the ring closes (few points:
-  // sequential).
+  std::vector<std::array<double, 2>> boundary_uv;
+  if (!internal::boundary_parameters(given_uv, p, loop, domain == Parameter_domain_border::square,
+                                     boundary_uv))
+    return fail(Status::invalid_boundary, "boundary_parameters has a non-finite entry");
   std::vector<char> on_boundary(n, 0);
   for (std::size_t i : loop)
     on_boundary[i] = 1;
-  std::map<std::size_t, internal::Meshless_local_ring> enlarged_rings;
-  {
-    std::vector<std::size_t> more;
-    internal::Meshless_local_ring enlarged;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (on_boundary[i] || rings.closed[i])
-        continue;
-      for (std::size_t count = 2 * neighbors.size(i);; count *= 2) {
-        search.nearest(i, std::min(count, n - 1), more);
-        if (internal::compute_local_ring(p, i, more, enlarged) && enlarged.closed) {
-          enlarged_rings[i] = enlarged;
-          break;
-        }
-        if (count >= 8 * neighbors.size(i) || count >= n - 1)
-          break;
-      }
-    }
-  }
 
   // --- Weights of the non-boundary points, in compressed rows; the neighbourhoods and the ring
   // weights are not needed after this.
+  const std::map<std::size_t, internal::Meshless_local_ring> enlarged_rings =
+      internal::enlarged_open_rings(p, search, neighbors, rings, on_boundary);
   internal::Meshless_index_lists row_points;
   std::vector<double> row_weights;
-  {
-    std::vector<double> w;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!on_boundary[i]) {
-        const auto enlarged = enlarged_rings.find(i);
-        bool ok = false;
-        if (enlarged != enlarged_rings.end()) {
-          const internal::Meshless_local_ring& r = enlarged->second;
-          ok = ring_weights && internal::finite_positive_ring_weights(
-                                   weights_kind == Meshless_weights::shape_preserving
-                                       ? internal::Meshless_ring_weights::shape_preserving
-                                       : internal::Meshless_ring_weights::mean_value,
-                                   r.ring_coordinates, w);
-          if (ok) {
-            row_points.items.insert(row_points.items.end(), r.ring.begin(), r.ring.end());
-            row_weights.insert(row_weights.end(), w.begin(), w.end());
-          }
-        } else if (ring_weights && rings.has_weights[i]) {
-          ok = true;
-          const std::size_t first = rings.points.offsets[i], last = rings.points.offsets[i + 1];
-          row_points.items.insert(row_points.items.end(), rings.points.items.begin() + first,
-                                  rings.points.items.begin() + last);
-          row_weights.insert(row_weights.end(), rings.weights.begin() + first,
-                             rings.weights.begin() + last);
-        }
-        if (ring_weights && !ok)
-          ++result.number_of_fallback_points;
-        if (!ok)
-          internal::append_distance_weights(p, i, neighbors.begin(i), neighbors.end(i),
-                                            weights_kind == Meshless_weights::uniform ? 0.
-                                            : weights_kind == Meshless_weights::inverse_distance
-                                                ? power
-                                                : 1.,
-                                            row_points.items, row_weights);
-      }
-      row_points.offsets.push_back(row_points.items.size());
-    }
-  }
+  result.number_of_fallback_points =
+      internal::meshless_weight_rows(p, weights_kind, power, neighbors, rings, enlarged_rings,
+                                     on_boundary, row_points, row_weights);
   neighbors = internal::Meshless_index_lists();
   std::vector<double>().swap(rings.weights);
 
   // --- Every interior point must reach the boundary through positive weights.
-  {
-    const std::size_t unreached = internal::first_point_not_reaching(row_points, row_weights, loop);
-    if (unreached < n)
-      return fail(Status::disconnected_neighbourhood_graph,
-                  name(unreached) + " is not connected to the boundary through its neighbourhoods");
-  }
+  const std::size_t unreached = internal::first_point_not_reaching(row_points, row_weights, loop);
+  if (unreached < n)
+    return fail(Status::disconnected_neighbourhood_graph,
+                internal::meshless_point_name(unreached) +
+                    " is not connected to the boundary through its neighbourhoods");
 
   // --- The sparse system of the interior points.
   std::vector<std::array<double, 2>> solution(n, {{0., 0.}});
   for (std::size_t a = 0; a < loop.size(); ++a)
     solution[loop[a]] = boundary_uv[a];
-  {
-    std::string message;
-    if (!internal::solve_meshless_interior(row_points, row_weights, on_boundary, linear_solver,
-                                           solution, message))
-      return fail(Status::singular_system, message);
-  }
+  if (!internal::solve_meshless_interior(row_points, row_weights, on_boundary, linear_solver,
+                                         solution, message))
+    return fail(Status::singular_system, message);
   row_points = internal::Meshless_index_lists();
   std::vector<double>().swap(row_weights);
 
-  // --- Quality: consistently oriented local planes, then flipped local triangles.
-  {
-    std::vector<std::array<double, 3>> normals = std::move(rings.normals);
-    for (const auto& e : enlarged_rings)
-      normals[e.first] = e.second.normal;
-    std::vector<int> sign = internal::propagated_normal_signs(adjacency, normals);
-    const std::array<double, 3> area = internal::vector_area(p, loop);
-    double alignment = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      alignment += sign[i] * internal::dot(normals[i], area);
-    if (alignment < 0)
-      for (int& s : sign)
-        s = -s;
-    double uv_area = 0;
-    for (std::size_t a = 0; a < boundary_uv.size(); ++a) {
-      const auto& b0 = boundary_uv[a];
-      const auto& b1 = boundary_uv[(a + 1) % boundary_uv.size()];
-      uv_area += b0[0] * b1[1] - b0[1] * b1[0];
-    }
-    const int uv_sign = uv_area >= 0 ? 1 : -1;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (on_boundary[i])
-        continue;
-      const auto enlarged = enlarged_rings.find(i);
-      const bool found = enlarged != enlarged_rings.end();
-      const std::size_t* ring = found ? enlarged->second.ring.data() : rings.points.begin(i);
-      const std::size_t d = found ? enlarged->second.ring.size() : rings.points.size(i);
-      const bool closed = found ? enlarged->second.closed : rings.closed[i] != 0;
-      const std::size_t triangles = closed ? d : d - 1;
-      const IK::Point_2 ui(solution[i][0], solution[i][1]);
-      for (std::size_t a = 0; a < triangles; ++a) {
-        const auto& s0 = solution[ring[a]];
-        const auto& s1 = solution[ring[(a + 1) % d]];
-        const CGAL::Orientation o2 =
-            CGAL::orientation(ui, IK::Point_2(s0[0], s0[1]), IK::Point_2(s1[0], s1[1]));
-        ++result.number_of_local_triangles;
-        if (int(o2) != sign[i] * uv_sign)
-          ++result.number_of_flipped_local_triangles;
-      }
-    }
-  }
-
+  internal::count_flipped_local_triangles(p, adjacency, rings, enlarged_rings, loop, boundary_uv,
+                                          on_boundary, solution, result);
   uv.reserve(n);
   for (std::size_t i = 0; i < n; ++i)
     uv.push_back(Point_2(solution[i][0], solution[i][1]));
