@@ -204,6 +204,24 @@ TEST_F(Reconstruct_cli, real_scan_reconstructs_to_a_disk_near_the_original_mesh)
   EXPECT_LT(r.get<double>("reference.surface_to_reference.rms"), 0.1);
 }
 
+// A real patch (data/patch-01.off, found from the test data directory) whose triangulation of the
+// parameter points has two triangles with collinear vertices in space: the Clough-Tocher surface
+// and the energy criterion, which need proper triangles, are refused with status 2 (they were a
+// division by zero in exact arithmetic, SIGFPE); the default pipeline does not need them.
+TEST_F(Reconstruct_cli, degenerate_triangles_refuse_the_clough_tocher_surface_with_status_2) {
+  const std::string patch = data("../../data/patch-01.off");
+  for (const std::vector<std::string>& option :
+       {std::vector<std::string>{"--surface", "clough-tocher"},
+        std::vector<std::string>{"--flips", "energy"}}) {
+    std::vector<std::string> args = {"reconstruct", "--input", patch};
+    args.insert(args.end(), option.begin(), option.end());
+    const Ddt_result run = ddt(args);
+    EXPECT_EQ(run.status, 2) << option[0] << ": " << run.err;
+    EXPECT_NE(run.err.find("triangles have collinear vertices"), std::string::npos) << run.err;
+  }
+  EXPECT_EQ(ddt({"reconstruct", "--input", patch}).status, 0);
+}
+
 TEST_F(Reconstruct_cli, bad_input_exits_with_status_2_and_names_the_problem) {
   auto expect_error = [&](const std::vector<std::string>& args, const std::string& needle) {
     const Ddt_result run = ddt(args);

@@ -1272,8 +1272,24 @@ void fit_mesh(const Fit_options& o, const Sites& sites, const Mesh& mesh,
 
 } // namespace
 
+void check_no_degenerate_triangles(const Mesh& mesh) {
+  std::size_t degenerate = 0;
+  for (auto f : mesh.faces()) {
+    const auto h = mesh.halfedge(f);
+    degenerate += CGAL::collinear(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                                  mesh.point(mesh.target(mesh.next(h))))
+                      ? 1
+                      : 0;
+  }
+  if (degenerate > 0)
+    throw Input_error(std::to_string(degenerate) + " of " + std::to_string(mesh.number_of_faces()) +
+                      " triangles have collinear vertices: the Clough-Tocher surface and its "
+                      "thin-plate energy need proper triangles");
+}
+
 double parametric_mesh_energy(const Mesh& mesh,
                               const std::vector<std::array<Vector_3, 3>>& projectors) {
+  check_no_degenerate_triangles(mesh);
   std::vector<std::array<double, 3>> coordinates;
   for (Vertex_index v : mesh.vertices())
     coordinates.push_back({{mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()}});

@@ -262,7 +262,11 @@ Energy_value planar_energy_value(const Planar_triangulation& tr, const Sites& si
 /// The thin-plate energy of the spline of scalar data on the mesh (gradients by row).
 double scalar_mesh_energy(const Mesh& mesh, const Sites& sites,
                           const std::vector<Vector_3>& gradients);
-/// The thin-plate energy of the parametric spline surface on the mesh (sum over coordinates).
+/// Refuses (Input_error) a mesh with a degenerate triangle (three collinear vertices, decided
+/// exactly): the Clough-Tocher element, hence its surface and energy, needs a proper triangle.
+void check_no_degenerate_triangles(const Mesh& mesh);
+/// The thin-plate energy of the parametric spline surface on the mesh (sum over coordinates);
+/// an Input_error if the mesh has a degenerate triangle.
 double parametric_mesh_energy(const Mesh& mesh,
                               const std::vector<std::array<Vector_3, 3>>& projectors);
 

@@ -659,6 +659,7 @@ void clough_tocher_surface(const Reconstruct_options& o, const Mesh& mesh,
                            const std::vector<Point_3>& points,
                            std::vector<std::array<Vector_3, 3>>& projectors, Mesh& surface,
                            Json_object& surface_report) {
+  check_no_degenerate_triangles(mesh);
   vertex_normal_projectors(mesh, projectors);
   const std::vector<std::array<double, 3>> coordinates = coordinates_of(points);
   typedef DDT::Clough_tocher_interpolant_3<Mesh, Mesh_row_map<std::array<double, 3>>,
