@@ -18,6 +18,14 @@ option(DDT_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorS
 # Cheaper cold builds (CI) at the price of recompiling a whole batch when one file changes.
 option(DDT_UNITY_BUILD "Compile ddt_tests and ddt in unity batches" OFF)
 option(DDT_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+# A sanitized extension module would need the sanitizer runtime preloaded into the interpreter.
+if(DDT_SANITIZE)
+  set(_ddt_python_default OFF)
+else()
+  set(_ddt_python_default ON)
+endif()
+option(DDT_BUILD_PYTHON "Build the Python module ddt (needs pybind11-dev and python3-dev)"
+       ${_ddt_python_default})
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   set(_ddt_have_benchmark ON)
@@ -133,6 +141,7 @@ ddt_add_optional_subdirectory(DDT_BUILD_TESTS test)
 ddt_add_optional_subdirectory(DDT_BUILD_EXAMPLES examples)
 ddt_add_optional_subdirectory(DDT_BUILD_BENCHMARKS benchmark)
 ddt_add_optional_subdirectory(DDT_BUILD_FUZZERS fuzz)
+ddt_add_optional_subdirectory(DDT_BUILD_PYTHON python)
 
 # API documentation (`cmake --build build --target doc`).
 find_package(Doxygen QUIET)

@@ -10,6 +10,7 @@ packages=(
   libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
   libgtest-dev libbenchmark-dev libtbb-dev
   python3-matplotlib python3-scipy python3-numpy
+  python3-dev pybind11-dev python3-pytest
 )
 if [[ "${1:-}" == "--fuzz" ]]; then
   packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)

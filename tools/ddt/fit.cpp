@@ -54,26 +54,6 @@ const char* gradient_mode_name(Gradient_mode mode) {
   return "";
 }
 
-const char* status_name(DDT::Gradient_estimation_status status) {
-  switch (status) {
-  case DDT::Gradient_estimation_status::ok:
-    return "ok";
-  case DDT::Gradient_estimation_status::stabilized:
-    return "stabilized";
-  case DDT::Gradient_estimation_status::not_converged:
-    return "not_converged";
-  case DDT::Gradient_estimation_status::too_few_neighbours:
-    return "too_few_neighbours";
-  case DDT::Gradient_estimation_status::degenerate_neighbourhood:
-    return "degenerate_neighbourhood";
-  case DDT::Gradient_estimation_status::singular_system:
-    return "singular_system";
-  case DDT::Gradient_estimation_status::non_finite_result:
-    return "non_finite_result";
-  }
-  return "unknown";
-}
-
 const char* mode_name(Mode mode) {
   switch (mode) {
   case Mode::planar:

@@ -89,8 +89,6 @@ const char* mode_name(Mode mode);
 const char* gradient_mode_name(Gradient_mode mode);
 const char* criterion_name(Criterion criterion);
 const char* aggregation_name(Aggregation_choice aggregation);
-/// The enumerator's name, for the report (`to_string()` gives the sentence for the warning).
-const char* status_name(DDT::Gradient_estimation_status status);
 /// Whether the criterion is one of the Dyn-Levin-Rippa costs (the ones with --aggregation).
 bool is_dyn_levin_rippa(Criterion criterion);
 

@@ -49,6 +49,29 @@ enum class Gradient_estimation_status {
 };
 
 /// \ingroup PkgDataDependentTriangulationRef
+/// The enumerator's name (`"ok"`, `"not_converged"`, ...), for reports; `to_string()` gives the
+/// sentence.
+inline const char* status_name(Gradient_estimation_status status) {
+  switch (status) {
+  case Gradient_estimation_status::ok:
+    return "ok";
+  case Gradient_estimation_status::stabilized:
+    return "stabilized";
+  case Gradient_estimation_status::not_converged:
+    return "not_converged";
+  case Gradient_estimation_status::too_few_neighbours:
+    return "too_few_neighbours";
+  case Gradient_estimation_status::degenerate_neighbourhood:
+    return "degenerate_neighbourhood";
+  case Gradient_estimation_status::singular_system:
+    return "singular_system";
+  case Gradient_estimation_status::non_finite_result:
+    return "non_finite_result";
+  }
+  return "unknown"; // not reached: every enumerator is handled above
+}
+
+/// \ingroup PkgDataDependentTriangulationRef
 /// A human-readable message for `status`.
 inline const char* to_string(Gradient_estimation_status status) {
   switch (status) {

@@ -1,0 +1,178 @@
+// Copyright (c) 2026 The Data_dependent_triangulation authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The extension module `ddt._ddt`: NumPy arrays to and from Planar_fit. The SciPy calling
+// conventions (shapes, broadcasting, keyword names) live in ddt/__init__.py; here every array
+// is already float64 or int64 and C-contiguous. Inputs are copied before the GIL is released, so
+// the caller's arrays are never read during, nor written by, the work.
+#include "Planar_fit.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+
+namespace py = pybind11;
+namespace DDT = CGAL::Data_dependent_triangulation;
+using ddt_python::Fit_settings;
+using ddt_python::Planar_fit;
+
+namespace {
+
+typedef py::array_t<double, py::array::c_style | py::array::forcecast> Doubles;
+typedef py::array_t<std::int64_t, py::array::c_style | py::array::forcecast> Indices;
+
+std::vector<std::array<std::size_t, 3>> triangle_rows(const std::optional<Indices>& triangles) {
+  std::vector<std::array<std::size_t, 3>> rows;
+  if (!triangles)
+    return rows;
+  const Indices& t = *triangles;
+  if (t.ndim() != 2 || t.shape(1) != 3)
+    throw ddt_python::Planar_fit_error("triangles must have shape (t, 3)");
+  if (t.shape(0) == 0)
+    throw ddt_python::Planar_fit_error("triangles is empty");
+  for (py::ssize_t i = 0; i < t.shape(0); ++i) {
+    std::array<std::size_t, 3> row;
+    for (int k = 0; k < 3; ++k) {
+      if (t.at(i, k) < 0)
+        throw ddt_python::Planar_fit_error("triangle " + std::to_string(i) +
+                                           " has a negative point index");
+      row[k] = std::size_t(t.at(i, k));
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/// points (n, 2), values (n, m), gradients (n, m, 2) or None; shapes were checked in Python.
+std::unique_ptr<Planar_fit> make_fit(const Doubles& points, const Doubles& values,
+                                     const std::optional<Doubles>& gradients, Fit_settings settings,
+                                     const std::optional<Indices>& triangles) {
+  settings.triangles = triangle_rows(triangles);
+  const std::size_t n = std::size_t(points.shape(0)), m = std::size_t(values.shape(1));
+  const double* g = gradients ? gradients->data() : nullptr;
+  const double* xy = points.data();
+  const double* f = values.data();
+  py::gil_scoped_release release;
+  return std::make_unique<Planar_fit>(ddt_python::make_planar_samples(xy, n, f, m, g), settings);
+}
+
+py::array_t<double> evaluate(const Planar_fit& fit, const Doubles& xi, double fill) {
+  const std::size_t k = std::size_t(xi.shape(0)), m = fit.number_of_columns();
+  py::array_t<double> out({k, m});
+  const double* xy = xi.data();
+  double* result = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    fit.evaluate(xy, k, fill, result);
+  }
+  return out;
+}
+
+py::tuple evaluate_jets(const Planar_fit& fit, const Doubles& xi, double fill) {
+  const std::size_t k = std::size_t(xi.shape(0)), m = fit.number_of_columns();
+  py::array_t<double> values({k, m}), gradients({k, m, std::size_t(2)}),
+      hessians({k, m, std::size_t(2), std::size_t(2)});
+  const double* xy = xi.data();
+  double* v = values.mutable_data();
+  double* g = gradients.mutable_data();
+  double* h = hessians.mutable_data();
+  {
+    py::gil_scoped_release release;
+    fit.evaluate_jets(xy, k, fill, v, g, h);
+  }
+  return py::make_tuple(values, gradients, hessians);
+}
+
+py::array_t<std::int64_t> triangles(const Planar_fit& fit) {
+  const auto rows = fit.triangles();
+  py::array_t<std::int64_t> out({rows.size(), std::size_t(3)});
+  auto t = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      t(i, k) = std::int64_t(rows[i][k]);
+  return out;
+}
+
+py::array_t<double> vertex_gradients(const Planar_fit& fit) {
+  const std::vector<double> g = fit.vertex_gradients();
+  py::array_t<double> out({fit.number_of_points(), fit.number_of_columns(), std::size_t(2)});
+  std::copy(g.begin(), g.end(), out.mutable_data());
+  return out;
+}
+
+py::dict flip_statistics(const DDT::Flip_statistics& s) {
+  py::dict d;
+  d["swaps"] = s.number_of_swaps;
+  d["passes"] = s.number_of_passes;
+  d["evaluations"] = s.number_of_evaluations;
+  d["exact_stage_calls"] = s.number_of_exact_evaluations;
+  d["invalid_candidates"] = s.number_of_invalid_candidates;
+  d["stopped_early"] = s.stopped_early;
+  return d;
+}
+
+/// What the optimization did, or None for a triangulation that was not optimized.
+py::object statistics(const Planar_fit& fit) {
+  if (fit.settings().triangulation != "ddt")
+    return py::none();
+  py::dict total;
+  py::list rounds;
+  DDT::Flip_statistics sum;
+  for (const auto& round : fit.flip_rounds()) {
+    py::dict r = flip_statistics(round.statistics);
+    r["energy_before"] = round.energy_before;
+    r["energy_after"] = round.energy_after;
+    rounds.append(r);
+    sum.number_of_swaps += round.statistics.number_of_swaps;
+    sum.number_of_passes += round.statistics.number_of_passes;
+    sum.number_of_evaluations += round.statistics.number_of_evaluations;
+    sum.number_of_exact_evaluations += round.statistics.number_of_exact_evaluations;
+    sum.number_of_invalid_candidates += round.statistics.number_of_invalid_candidates;
+    sum.stopped_early = sum.stopped_early || round.statistics.stopped_early;
+  }
+  total = flip_statistics(sum);
+  total["criterion"] = fit.settings().criterion;
+  total["initial_triangulation"] = fit.settings().triangles.empty() ? "delaunay" : "given";
+  total["energy_before"] = fit.flip_rounds().front().energy_before;
+  total["energy_after"] = fit.flip_rounds().back().energy_after;
+  total["rounds"] = rounds;
+  return std::move(total);
+}
+
+std::vector<std::string> gradient_status(const Planar_fit& fit) {
+  std::vector<std::string> names;
+  for (DDT::Gradient_estimation_status s : fit.gradient_status())
+    names.push_back(DDT::status_name(s));
+  return names;
+}
+
+} // namespace
+
+PYBIND11_MODULE(_ddt, m) {
+  m.doc() = "C++ core of the ddt package (use the ddt module, not this one)";
+  py::register_exception<ddt_python::Planar_fit_error>(m, "InputError", PyExc_ValueError);
+
+  py::class_<Fit_settings>(m, "FitSettings")
+      .def(py::init<>())
+      .def_readwrite("gradient_estimator", &Fit_settings::gradient_estimator)
+      .def_readwrite("triangulation", &Fit_settings::triangulation)
+      .def_readwrite("criterion", &Fit_settings::criterion)
+      .def_readwrite("aggregation", &Fit_settings::aggregation)
+      .def_readwrite("extrapolation", &Fit_settings::extrapolation)
+      .def_readwrite("max_swaps", &Fit_settings::max_swaps)
+      .def_readwrite("reestimate", &Fit_settings::reestimate);
+
+  py::class_<Planar_fit>(m, "PlanarFit")
+      .def(py::init(&make_fit), py::arg("points"), py::arg("values"), py::arg("gradients"),
+           py::arg("settings"), py::arg("triangles"))
+      .def("evaluate", &evaluate, py::arg("xi"), py::arg("fill_value"))
+      .def("evaluate_jets", &evaluate_jets, py::arg("xi"), py::arg("fill_value"))
+      .def_property_readonly("triangles", &triangles)
+      .def_property_readonly("vertex_gradients", &vertex_gradients)
+      .def_property_readonly("energies", &Planar_fit::energies,
+                             py::call_guard<py::gil_scoped_release>())
+      .def_property_readonly("gradient_status", &gradient_status)
+      .def_property_readonly("statistics", &statistics);
+}
