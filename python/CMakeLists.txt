@@ -23,6 +23,7 @@ pybind11_add_module(_ddt MODULE NO_EXTRAS
   src/ddt_module.cpp src/Planar_fit.cpp src/Planar_samples.cpp)
 target_link_libraries(_ddt PRIVATE CGAL::Data_dependent_triangulation)
 ddt_setup_target(_ddt)
+target_compile_definitions(_ddt PRIVATE DDT_VERSION="${PROJECT_VERSION}")
 set_target_properties(_ddt PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DDT_PYTHON_PACKAGE_DIR})
 # the pure-Python part, copied next to the extension whenever it changes
 file(GLOB DDT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ddt/*.py)

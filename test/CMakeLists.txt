@@ -11,7 +11,8 @@ if(DDT_TEST_SOURCES)
   # once per batch instead of once per file. Four files per batch still gives two cores enough
   # batches; each file keeps its helpers in a namespace of its own so that batches cannot clash.
   set_target_properties(ddt_tests PROPERTIES UNITY_BUILD ${DDT_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 4)
-  target_compile_definitions(ddt_tests PRIVATE DDT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_compile_definitions(ddt_tests PRIVATE DDT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    DDT_VERSION="${PROJECT_VERSION}")
   ddt_setup_target(ddt_tests)
 
   # Tests that drive the CLI find it through DDT_EXE (absent when tools are not built).

@@ -15,6 +15,7 @@
 #include <CGAL/Triangulation_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/optimize_triangulation_2.h>
+#include <CGAL/version_macros.h>
 
 #include <algorithm>
 #include <array>
@@ -22,6 +23,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <set>
 #include <sstream>
@@ -231,6 +233,26 @@ TEST_F(DdtCli, HelpAndUsage) {
   run = ddt({"frobnicate"});
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find("frobnicate"), std::string::npos);
+  EXPECT_EQ(run.err.find("did you mean"), std::string::npos); // nothing is near it
+  run = ddt({"optimise", "--help"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("unknown command 'optimise' (did you mean optimize?)"), std::string::npos)
+      << run.err;
+  run = ddt({"fit", "--input", "x.csv", "--gradient", "local"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("(did you mean --gradients?)"), std::string::npos) << run.err;
+}
+
+TEST_F(DdtCli, VersionNamesTheProgramAndTheLibraries) {
+  const Ddt_result run = ddt({"--version"});
+  EXPECT_EQ(run.status, 0);
+  EXPECT_EQ(run.out.rfind("ddt " DDT_VERSION " (Data_dependent_triangulation; CGAL " +
+                              std::string(CGAL_VERSION_STR),
+                          0),
+            0u)
+      << run.out;
+  EXPECT_NE(run.out.find("Boost 1."), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("Eigen 3."), std::string::npos) << run.out;
 }
 
 TEST_F(DdtCli, FrankeDelaunayReportMatchesLibrary) {
@@ -412,8 +434,8 @@ void write_without_gradients(const std::string& input, const std::string& output
 TEST_F(DdtCli, LocalGradientsReproduceTheQuadratic) {
   const std::string input = data("quadratic_diamond.csv");
   write_without_gradients(input, path("xyf.csv"), false);
-  // without gradient columns the default (given) is an error that names the estimators
-  Ddt_result run = ddt({"fit", "--input", path("xyf.csv")});
+  // without gradient columns, --gradients given is an error that names the estimators
+  Ddt_result run = ddt({"fit", "--input", path("xyf.csv"), "--gradients", "given"});
   EXPECT_EQ(run.status, 2) << run.err;
   EXPECT_NE(run.err.find("--gradients local"), std::string::npos) << run.err;
 
@@ -471,9 +493,16 @@ TEST_F(DdtCli, LocalGradientsReproduceTheQuadratic) {
 
   // data on the plane z = 0 without gradients: tangent-plane fits (quadratic in the plane)
   write_without_gradients(input, path("xyzf.csv"), true);
-  run = ddt({"fit", "--input", path("xyzf.csv"), "--triangles", path("dt.txt")});
+  run = ddt(
+      {"fit", "--input", path("xyzf.csv"), "--triangles", path("dt.txt"), "--gradients", "given"});
   EXPECT_EQ(run.status, 2) << run.err;
   EXPECT_NE(run.err.find("--gradients tangent-plane"), std::string::npos) << run.err;
+  // without --gradients they are estimated by default, and the same as asked for explicitly
+  run = ddt({"fit", "--input", path("xyzf.csv"), "--triangles", path("dt.txt"), "--report",
+             path("r_default.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.err.find("estimating the gradients (--gradients tangent-plane)"), std::string::npos)
+      << run.err;
   run = ddt({"fit", "--input", path("xyzf.csv"), "--triangles", path("dt.txt"), "--gradients",
              "tangent-plane", "--report", path("r_surface.json")});
   ASSERT_EQ(run.status, 0) << run.err;
@@ -483,6 +512,8 @@ TEST_F(DdtCli, LocalGradientsReproduceTheQuadratic) {
   const std::string status = surface.get<std::string>("gradient_status");
   EXPECT_TRUE(status == "ok" || status == "stabilized") << status;
   expect_relative(surface.get<double>("energy"), r.get<double>("energy"), 1e-8);
+  EXPECT_EQ(report(path("r_default.json")).get<std::string>("energy"),
+            surface.get<std::string>("energy"));
 }
 
 TEST_F(DdtCli, GlobalEnergyGradientsDoNotRaiseTheEnergy) {
@@ -545,8 +576,6 @@ const Bad_case bad_cases[] = {
     {"column count", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0\n0,1,1,0,0\n", nullptr, "bad.csv:3",
      "expected 5"},
     {"missing header", "0,0,1,0,0\n1,0,1,0,0\n0,1,1,0,0\n", nullptr, "bad.csv:1", "header"},
-    {"unknown column", "x,y,f,fx,fy,w\n0,0,1,0,0,0\n", nullptr, "bad.csv:1", "'w'"},
-    {"no gradients", "x,y,f\n0,0,1\n1,0,1\n0,1,1\n", nullptr, "bad.csv:1", "--gradients"},
     {"too few sites", "x,y,f,fx,fy\n0,0,1,0,0\n1,0,1,0,0\n", nullptr, "bad.csv:3",
      "at least 3 sites"},
     {"collinear", "x,y,f,fx,fy\n0,0,1,0,0\n1,1,1,0,0\n3,3,1,0,0\n", nullptr, "bad.csv:2",
@@ -760,6 +789,81 @@ TEST_F(DdtCli, OptimizeLowersTheEnergyOfFranke100) {
   // both diagonals reproduce the bilinear saddle: an exact tie, which never swaps
   EXPECT_EQ(plate.get<int>("swaps"), 0);
   expect_relative(plate.get<double>("energy_after"), 8.0, 1e-12);
+}
+
+// The same samples written the ways people write them: one canonical x,y,f file, then a height
+// field x,y,z with semicolons, upper-case names and an extra column, tabs, and blanks with a value
+// column of another name. Every spelling must give the canonical run's triangles and energy.
+TEST_F(DdtCli, HeightFieldsSeparatorsCaseAndExtraColumnsReadAsTheCanonicalFile) {
+  const Csv_planar_data franke = read_planar_data(data("franke_100.csv"));
+  auto write = [&](const std::string& name, const std::string& header, char separator,
+                   bool extra_column) {
+    std::ostringstream out;
+    out << std::setprecision(17) << header << '\n';
+    for (std::size_t i = 0; i < franke.values.size(); ++i) {
+      out << franke.points[i].first.x() << separator << franke.points[i].first.y() << separator
+          << franke.values[i];
+      if (extra_column)
+        out << separator << 1000 + i;
+      out << '\n';
+    }
+    write_text(path(name), out.str());
+  };
+  write("canonical.csv", "x,y,f", ',', false);
+  write("semicolons.csv", "X;Y;Z;Id", ';', true);
+  write("tabs.tsv", "x\ty\tz", '\t', false);
+  write("blanks.txt", "x y elevation", ' ', false);
+  const struct {
+    const char* file;
+    std::vector<std::string> more;
+    const char* value_column;
+    const char* note; // on standard error, or nullptr
+  } spellings[] = {
+      {"canonical.csv", {"--gradients", "global-curvature"}, "f", nullptr},
+      {"semicolons.csv", {}, "z", "ignoring column 'id' (reading x,y,z)"},
+      {"tabs.tsv", {}, "z", "estimating the gradients (--gradients global-curvature)"},
+      {"blanks.txt", {"--value-column", "Elevation"}, "elevation", nullptr},
+  };
+  for (const auto& spelling : spellings) {
+    SCOPED_TRACE(spelling.file);
+    std::vector<std::string> args = {"optimize",        "--input",     path(spelling.file),
+                                     "--triangles-out", path("t.txt"), "--report",
+                                     path("r.json")};
+    args.insert(args.end(), spelling.more.begin(), spelling.more.end());
+    const Ddt_result run = ddt(args);
+    ASSERT_EQ(run.status, 0) << run.err;
+    if (spelling.note) {
+      EXPECT_NE(run.err.find(spelling.note), std::string::npos) << run.err;
+    }
+    const auto r = report(path("r.json"));
+    EXPECT_EQ(r.get<std::string>("mode"), "planar");
+    EXPECT_EQ(r.get<std::string>("value_column"), spelling.value_column);
+    EXPECT_EQ(r.get<std::string>("gradients"), "global-curvature");
+    const std::string triangles = read_text(path("t.txt"));
+    if (&spelling == &spellings[0]) {
+      write_text(path("canonical_triangles.txt"), triangles);
+      write_text(path("canonical_energy.txt"), r.get<std::string>("energy"));
+      EXPECT_GT(r.get<std::size_t>("swaps"), 0u);
+    } else {
+      EXPECT_EQ(triangles, read_text(path("canonical_triangles.txt")));
+      EXPECT_EQ(r.get<std::string>("energy"), read_text(path("canonical_energy.txt")));
+    }
+  }
+  // what stays an error
+  const struct {
+    std::vector<std::string> args;
+    const char* expected;
+  } errors[] = {
+      {{"fit", "--input", path("blanks.txt"), "--value-column", "x"}, "names a coordinate"},
+      {{"fit", "--input", path("blanks.txt"), "--value-column", "height"}, "no column 'height'"},
+      {{"fit", "--input", path("canonical.csv"), "--gradients", "given"}, "no gradient columns"},
+      {{"fit", "--input", path("blanks.txt")}, "no column 'f'"},
+  };
+  for (const auto& e : errors) {
+    const Ddt_result run = ddt(e.args);
+    EXPECT_EQ(run.status, 2) << e.expected;
+    EXPECT_NE(run.err.find(e.expected), std::string::npos) << run.err;
+  }
 }
 
 TEST_F(DdtCli, OptimizeIsDeterministicAndFitTriangulationDdtIsTheSame) {

@@ -83,7 +83,10 @@ protected:
   }
   void expect_input_error(const Ddt_result& run, const std::string& part) const {
     EXPECT_EQ(run.status, 2) << run.err;
-    EXPECT_EQ(run.err.compare(0, 7, "error: "), 0) << run.err;
+    // the error is the last line; notes (an ignored column, an estimator chosen) may come first
+    const std::size_t last_line = run.err.rfind('\n', run.err.size() - 2);
+    EXPECT_EQ(run.err.compare(last_line == std::string::npos ? 0 : last_line + 1, 7, "error: "), 0)
+        << run.err;
     EXPECT_NE(run.err.find(part), std::string::npos) << run.err;
     EXPECT_LT(run.err.size(), 600u) << "messages stay readable";
   }
@@ -340,8 +343,11 @@ TEST_F(Hostile_input, messages_about_huge_fields_stay_short) {
   for (int i = 0; i < 1000; ++i)
     many += ",c" + std::to_string(i);
   write_text(path("many.csv"), many + "\n");
-  expect_input_error(reconstruct("many.csv", "r.json"),
-                     "unknown columns 'c0', 'c1', 'c2', 'c3', 'c4', and 995 more");
+  const Ddt_result many_columns = reconstruct("many.csv", "r.json");
+  expect_input_error(many_columns, "many.csv");
+  EXPECT_NE(many_columns.err.find("ignoring columns 'c0', 'c1', 'c2', 'c3', 'c4', and 995 more"),
+            std::string::npos)
+      << many_columns.err;
   expect_input_error(ddt({"fit", "--input", path("field.csv"), "--" + long_option}),
                      "unknown option");
 }

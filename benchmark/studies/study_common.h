@@ -42,7 +42,7 @@ inline Samples read_samples(const std::string& path, const std::set<std::string>
   for (const std::string& name : required)
     if (!csv.has(name))
       throw Input_error(path + ": no column '" + name + "' in the header");
-  csv.reject_unknown_columns({"x", "y", "f", "fx", "fy"}, "x,y,f,fx,fy");
+  csv.note_unused_columns({"x", "y", "f", "fx", "fy"}, "x,y,f,fx,fy");
   const bool values = csv.has("f"), gradients = csv.has("fx") && csv.has("fy");
   Samples s;
   std::vector<double> row;

@@ -23,6 +23,8 @@ from . import _ddt
 
 __all__ = ["CloughTocher2DInterpolator", "data_dependent_triangulation", "InputError"]
 
+__version__ = _ddt.__version__
+
 #: Raised for bad points, values, gradients, triangles or settings; a subclass of ValueError.
 InputError = _ddt.InputError
 

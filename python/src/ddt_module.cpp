@@ -3,8 +3,8 @@
 //
 // The extension module `ddt._ddt`: NumPy arrays to and from Planar_fit. The SciPy calling
 // conventions (shapes, broadcasting, keyword names) live in ddt/__init__.py; here every array
-// is already float64 or int64 and C-contiguous. Inputs are copied before the GIL is released, so
-// the caller's arrays are never read during, nor written by, the work.
+// is already float64 or int64 and C-contiguous. The GIL is released for all the work; the caller's
+// arrays are read (copied into the fit, or as queries), never written.
 #include "Planar_fit.h"
 
 #include <pybind11/numpy.h>
@@ -152,6 +152,7 @@ std::vector<std::string> gradient_status(const Planar_fit& fit) {
 
 PYBIND11_MODULE(_ddt, m) {
   m.doc() = "C++ core of the ddt package (use the ddt module, not this one)";
+  m.attr("__version__") = DDT_VERSION;
   py::register_exception<ddt_python::Planar_fit_error>(m, "InputError", PyExc_ValueError);
 
   py::class_<Fit_settings>(m, "FitSettings")

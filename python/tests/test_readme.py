@@ -15,3 +15,18 @@ def test_the_readme_quick_start_runs(capsys):
     lines = capsys.readouterr().out.splitlines()
     assert lines[0] == "(5, 5) (5, 5, 2) (1, 2, 2)"
     assert len(lines) == 3 and "swaps; energy" in lines[1]
+    assert lines[2].startswith("(3200, 3) ")  # 2 n - 2 - h triangles: n = 41^2, h = 160
+
+
+def test_the_readme_cpp_quick_start_is_the_example_that_ctest_runs():
+    section = README.read_text().split("## C++ quick start", 1)[1].split("\n## ", 1)[0]
+    blocks = re.findall(r"```cpp\n(.*?)```", section, re.S)
+    example = README.parent / "examples" / "quick_start.cpp"
+    assert blocks == [example.read_text()]
+
+
+def test_the_version_is_the_projects():
+    import ddt
+    cmake = (README.parent / "CMakeLists.txt").read_text()
+    assert re.search(r"project\(Data_dependent_triangulation VERSION ([0-9.]+)", cmake).group(1) \
+        == ddt.__version__

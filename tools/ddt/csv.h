@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -38,6 +39,39 @@ inline std::vector<std::string> split(const std::string& line, char separator) {
       return fields;
     start = end + 1;
   }
+}
+
+/// The field separator of a delimited file, chosen from its header line: the first of ',', ';'
+/// and tab that it contains, else runs of blanks (' ').
+inline char detect_separator(const std::string& header) {
+  for (char c : {',', ';', '\t'})
+    if (header.find(c) != std::string::npos)
+      return c;
+  return ' ';
+}
+
+/// `split()`, or for ' ' the fields between runs of blanks and tabs.
+inline std::vector<std::string> split_fields(const std::string& line, char separator) {
+  if (separator != ' ')
+    return split(line, separator);
+  const char* blank = " \t";
+  const std::string t = trim(line);
+  std::vector<std::string> fields;
+  for (std::size_t start = 0; start != std::string::npos && start < t.size();) {
+    const std::size_t end = t.find_first_of(blank, start);
+    fields.push_back(t.substr(start, end - start));
+    start = t.find_first_not_of(blank, end);
+  }
+  if (fields.empty())
+    fields.emplace_back();
+  return fields;
+}
+
+inline std::string lower_case(std::string s) {
+  for (char& c : s)
+    if (c >= 'A' && c <= 'Z')
+      c = char(c - 'A' + 'a');
+  return s;
 }
 
 inline std::string join(const std::vector<std::string>& items, const std::string& separator) {
@@ -103,8 +137,9 @@ private:
   std::size_t line_number_ = 0;
 };
 
-/// A CSV file of numbers under a header line naming the columns. Read in two steps, so that the
-/// caller can check the header (and choose a mode from it) before any row is parsed.
+/// A delimited file of numbers under a header line naming the columns: comma, semicolon, tab or
+/// blank separated (detected from the header); names compare without case. Read in two steps, so
+/// that the caller can check the header (and choose a mode from it) before any row is parsed.
 class Csv_reader {
 public:
   explicit Csv_reader(const std::string& path) : lines_(path) {
@@ -112,7 +147,8 @@ public:
     if (!lines_.next(line))
       throw Input_error(path, 0, "empty file: expected a header line naming the columns");
     header_line_ = lines_.line_number();
-    columns_ = split(line, ',');
+    separator_ = detect_separator(line);
+    columns_ = split_fields(lower_case(line), separator_);
     std::set<std::string> seen;
     for (const std::string& name : columns_) {
       double number;
@@ -140,25 +176,25 @@ public:
     return i;
   }
 
-  /// Throws an error naming every column outside `known`.
-  void reject_unknown_columns(const std::set<std::string>& known,
-                              const std::string& expected) const {
+  /// Says on standard error which columns outside `used` are read but ignored (never silently:
+  /// a misspelt column name shows up here).
+  void note_unused_columns(const std::set<std::string>& used, const std::string& expected) const {
     // at most five named, so that a binary file read as CSV still gives a short message
-    std::vector<std::string> unknown;
+    std::vector<std::string> unused;
     std::size_t more = 0;
     for (const std::string& name : columns_)
-      if (!known.count(name)) {
-        if (unknown.size() < 5)
-          unknown.push_back(quote_input(name));
+      if (!used.count(name)) {
+        if (unused.size() < 5)
+          unused.push_back(quote_input(name));
         else
           ++more;
       }
     if (more > 0)
-      unknown.push_back("and " + std::to_string(more) + " more");
-    if (!unknown.empty())
-      throw Input_error(path(), header_line_,
-                        std::string(unknown.size() == 1 ? "unknown column " : "unknown columns ") +
-                            join(unknown, ", ") + " (expected " + expected + ")");
+      unused.push_back("and " + std::to_string(more) + " more");
+    if (!unused.empty())
+      std::cerr << "note: " << path() << ':' << header_line_ << ": ignoring "
+                << (unused.size() == 1 ? "column " : "columns ") << join(unused, ", ")
+                << " (reading " << expected << ")\n";
   }
 
   /// Reads one data row into `values` (one finite number per column); false at the end.
@@ -166,7 +202,7 @@ public:
     std::string line;
     if (!lines_.next(line))
       return false;
-    const std::vector<std::string> fields = split(line, ',');
+    const std::vector<std::string> fields = split_fields(line, separator_);
     if (fields.size() != columns_.size())
       throw Input_error(path(), lines_.line_number(),
                         std::to_string(fields.size()) + " fields, expected " +
@@ -187,6 +223,7 @@ public:
 private:
   Line_reader lines_;
   std::size_t header_line_ = 0;
+  char separator_ = ',';
   std::vector<std::string> columns_;
 };
 

@@ -123,12 +123,15 @@ const Criterion all_criteria[] = {Criterion::energy,
                                   Criterion::gaussian_curvature};
 
 const char* const input_text =
-    "Input (--input FILE.csv): a header naming the columns (any order), then one site a line;\n"
-    "blank lines and lines starting with '#' are skipped. The columns choose the mode:\n"
+    "Input (--input FILE.csv): a header naming the columns (any order, any case), then one site\n"
+    "a line, separated by commas, semicolons, tabs or blanks (as the header is); blank lines and\n"
+    "lines starting with '#' are skipped; other columns are ignored with a note. The columns\n"
+    "choose the mode:\n"
     "  x,y,f,fx,fy         planar data: values f and gradients (fx, fy) at sites (x, y)\n"
+    "  x,y,z               without --triangles: a height field, z is the value (as f)\n"
     "  x,y,z,f,fx,fy,fz    data on a surface in R^3 (needs --triangles): values of f(x, y, z) and\n"
     "                      3D gradients; each triangle carries the element in its own plane\n"
-    "  x,y,z               parametric surface mode (needs --triangles): the three coordinates are\n"
+    "  x,y,z               with --triangles: parametric surface mode; the three coordinates are\n"
     "                      interpolated as vector-valued data (Sharma and Sha), so the spline is "
     "a\n"
     "                      C1 surface through the points. The gradient of coordinate c at a "
@@ -136,9 +139,10 @@ const char* const input_text =
     "                      is row c of the tangent-plane projector I - n n^T, n the unit vertex\n"
     "                      normal (CGAL::Polygon_mesh_processing::compute_vertex_normals); the\n"
     "                      energy is the sum of the three coordinates' energies.\n"
-    "  Without fx,fy(,fz) (x,y,f or x,y,z,f) the gradients must be estimated (--gradients\n"
-    "  local, global-energy, global-curvature or tangent-plane). Exact duplicate sites are an\n"
-    "  error (never merged).\n"
+    "  --value-column NAME reads the values from column NAME instead of f (or z).\n"
+    "  Without fx,fy(,fz) the gradients are estimated: by default global-curvature (planar data;\n"
+    "  local with --triangles) or tangent-plane (data on a surface); see --gradients. Exact\n"
+    "  duplicate sites are an error (never merged).\n"
     "  Sites whose extent is outside [2^-40, 2^40] are scaled internally by a power of two "
     "(exact:\n"
     "  every decision is the same); all outputs are in input units. Data that cannot be scaled\n"
@@ -148,13 +152,16 @@ const char* const input_text =
 const char* const options_text =
     "Options:\n"
     "  --input FILE.csv        the data (required)\n"
+    "  --value-column NAME     the column of the values (default f; z for x,y,z data without\n"
+    "                          --triangles)\n"
     "  --triangles FILE        use this triangulation instead of Delaunay: one triangle a line,\n"
     "                          three 0-based row indices of the input (commas or spaces); it\n"
     "                          must be a manifold, consistently oriented mesh of non-degenerate\n"
     "                          triangles using every row (planar: not folded or overlapping)\n"
     "  --gradients MODE        the vertex gradients (not for x,y,z data, whose gradients come\n"
     "                          from the vertex normals):\n"
-    "                            given (default): the input's columns fx,fy(,fz)\n"
+    "                            given (default if the input has them): the columns\n"
+    "                              fx,fy(,fz)\n"
     "                            local: Renka's local weighted quadratic fits to the 13 nearest\n"
     "                              sites (planar data; reproduces quadratics; with --triangles\n"
     "                              too, since it uses nearest neighbours, not the triangles)\n"
@@ -341,13 +348,13 @@ std::string fit_usage(const std::string& command) {
 
 Fit_options parse_fit_options(const std::string& command, const std::vector<std::string>& args) {
   const std::string program = "ddt " + command;
-  std::set<std::string> with_value = {
-      "--input",         "--triangles",    "--gradients",
-      "--extrapolation", "--report",       "--grid",
-      "--grid-out",      "--query",        "--query-out",
-      "--mesh-out",      "--subdivisions", "--triangles-out",
-      "--criterion",     "--aggregation",  "--flip-order",
-      "--max-swaps",     "--reestimate",   "--maximum-normal-angle"};
+  std::set<std::string> with_value = {"--input",         "--triangles",    "--gradients",
+                                      "--extrapolation", "--report",       "--grid",
+                                      "--grid-out",      "--query",        "--query-out",
+                                      "--mesh-out",      "--subdivisions", "--triangles-out",
+                                      "--criterion",     "--aggregation",  "--flip-order",
+                                      "--max-swaps",     "--reestimate",   "--maximum-normal-angle",
+                                      "--value-column"};
   if (command == "fit")
     with_value.insert("--triangulation");
   const Options options(program, args, with_value, {"--allow-large-output"});
@@ -357,6 +364,7 @@ Fit_options parse_fit_options(const std::string& command, const std::vector<std:
     throw Input_error(program + " needs --input FILE (see " + program + " --help)");
   o.input = options.get("--input");
   o.triangles = options.get("--triangles");
+  o.value_column = options.get("--value-column");
   o.report = options.get("--report");
   o.mesh_out = options.get("--mesh-out");
   o.triangles_out = options.get("--triangles-out");
@@ -461,31 +469,39 @@ void check_optimization_for_mode(const Fit_options& o, const Sites& sites) {
 
 } // namespace
 
-Sites read_sites(const Fit_options& o) {
-  Csv_reader csv(o.input);
-  const std::string expected = "x,y,f,fx,fy or x,y,z,f,fx,fy,fz or x,y,z";
-  csv.reject_unknown_columns({"x", "y", "z", "f", "fx", "fy", "fz"}, expected);
-  auto fail = [&](const std::string& message) {
-    throw Input_error(o.input, csv.header_line(), message);
-  };
-  for (const char* name : {"x", "y"})
-    if (!csv.has(name))
-      fail(std::string("no column '") + name + "' (expected " + expected + ")");
-  Sites sites;
-  sites.origin.path = o.input;
-  sites.header_line = csv.header_line();
-  sites.mode = !csv.has("z") ? Mode::planar : csv.has("f") ? Mode::surface : Mode::parametric;
-  if (sites.mode == Mode::planar && !csv.has("f"))
-    fail("no column 'f' (expected " + expected + ")");
-  if (sites.mode == Mode::planar && csv.has("fz"))
-    fail("column 'fz' needs a column 'z'");
+namespace {
 
-  std::vector<std::string> gradient_columns = {"fx", "fy"};
-  if (sites.mode != Mode::planar)
-    gradient_columns.push_back("fz");
-  std::vector<std::string> present, missing;
-  for (const std::string& c : gradient_columns)
-    (csv.has(c) ? present : missing).push_back(c);
+/// The column of the values: --value-column, else f, else z of x,y,z data without --triangles (a
+/// height field); "f" when there is none (parametric x,y,z data, or an error later).
+std::string value_column_of(const Fit_options& o, const Csv_reader& csv) {
+  if (o.value_column.empty())
+    return csv.has("f") || !csv.has("z") || !o.triangles.empty() ? "f" : "z";
+  const std::string name = lower_case(o.value_column);
+  if (name == "x" || name == "y")
+    throw Input_error("--value-column " + name + " names a coordinate, not the values");
+  if (!csv.has(name))
+    throw Input_error(o.input, csv.header_line(),
+                      "no column " + quote_input(name) + " (--value-column); the header has " +
+                          quote_input(join(csv.columns(), ","), 80));
+  return name;
+}
+
+/// Without --gradients and without gradient columns the gradients are estimated: as SciPy does on
+/// the Delaunay triangulation, by local fits on given triangles, in the tangent planes on a
+/// surface.
+void choose_default_gradients(Fit_options& o, Mode mode) {
+  o.gradients = mode == Mode::surface ? Gradient_mode::tangent_plane
+                : o.triangles.empty() ? Gradient_mode::global_curvature
+                                      : Gradient_mode::local;
+  std::cerr << "note: " << o.input
+            << ": no gradient columns: estimating the gradients (--gradients "
+            << gradient_mode_name(o.gradients) << ")\n";
+}
+
+void check_gradient_options(const Fit_options& o, const Sites& sites,
+                            const std::vector<std::string>& present,
+                            const std::vector<std::string>& missing,
+                            const std::function<void(const std::string&)>& fail) {
   const std::string gradients = gradient_mode_name(o.gradients);
   const bool planar_estimator = o.gradients == Gradient_mode::local ||
                                 o.gradients == Gradient_mode::global_energy ||
@@ -499,33 +515,75 @@ Sites read_sites(const Fit_options& o) {
       throw Input_error("--gradients " + gradients +
                         " does not apply to x,y,z data (parametric surface mode), whose "
                         "gradients come from the vertex normals");
-  } else {
-    if (sites.mode == Mode::planar && o.gradients == Gradient_mode::tangent_plane)
-      throw Input_error("--gradients tangent-plane is for data on a surface (x,y,z,f); for "
-                        "planar data use local, global-energy or global-curvature");
-    if (sites.mode == Mode::surface && planar_estimator)
-      throw Input_error("--gradients " + gradients +
-                        " is for planar data (x,y,f); for data on a surface (x,y,z,f) use "
-                        "tangent-plane");
-    if (planar_estimator && o.gradients != Gradient_mode::local && !o.triangles.empty())
-      throw Input_error("--gradients " + gradients +
-                        " needs the Delaunay triangulation (no --triangles); --gradients local "
-                        "works with --triangles too");
-    if (present.empty() && o.gradients == Gradient_mode::given)
-      fail("no gradient columns (" + join(gradient_columns, ",") +
-           "): give them, or estimate the gradients with " +
-           (sites.mode == Mode::planar ? "--gradients local (or global-energy, global-curvature)"
-                                       : "--gradients tangent-plane"));
-    if (!present.empty() && !missing.empty())
-      fail("column '" + present[0] + "' needs column '" + missing[0] + "'");
+    return;
   }
+  if (sites.mode == Mode::planar && o.gradients == Gradient_mode::tangent_plane)
+    throw Input_error("--gradients tangent-plane is for data on a surface (x,y,z,f); for "
+                      "planar data use local, global-energy or global-curvature");
+  if (sites.mode == Mode::surface && planar_estimator)
+    throw Input_error("--gradients " + gradients +
+                      " is for planar data (x,y,f); for data on a surface (x,y,z,f) use "
+                      "tangent-plane");
+  if (planar_estimator && o.gradients != Gradient_mode::local && !o.triangles.empty())
+    throw Input_error("--gradients " + gradients +
+                      " needs the Delaunay triangulation (no --triangles); --gradients local "
+                      "works with --triangles too");
+  if (present.empty() && o.gradients == Gradient_mode::given)
+    fail("no gradient columns (" + join(missing, ",") +
+         "): give them, or estimate the gradients with " +
+         (sites.mode == Mode::planar ? "--gradients local (or global-energy, global-curvature)"
+                                     : "--gradients tangent-plane"));
+  if (!present.empty() && !missing.empty())
+    fail("column '" + present[0] + "' needs column '" + missing[0] + "'");
+}
+
+} // namespace
+
+Sites read_sites(Fit_options& o) {
+  Csv_reader csv(o.input);
+  auto fail = [&](const std::string& message) {
+    throw Input_error(o.input, csv.header_line(), message);
+  };
+  for (const char* name : {"x", "y"})
+    if (!csv.has(name))
+      fail(std::string("no column '") + name +
+           "' (expected x,y,f,fx,fy or x,y,z,f,fx,fy,fz or x,y,z)");
+  Sites sites;
+  sites.origin.path = o.input;
+  sites.header_line = csv.header_line();
+  const std::string value = value_column_of(o, csv);
+  const bool z_coordinate = csv.has("z") && value != "z";
+  sites.mode = !z_coordinate ? Mode::planar : csv.has(value) ? Mode::surface : Mode::parametric;
+  if (sites.mode != Mode::parametric)
+    sites.value_column = value;
+  if (sites.mode == Mode::planar && !csv.has(value))
+    fail("no column 'f' (expected x,y,f,fx,fy or x,y,z,f,fx,fy,fz or x,y,z)");
+
+  std::vector<std::string> gradient_columns = {"fx", "fy"};
+  if (sites.mode != Mode::planar)
+    gradient_columns.push_back("fz");
+  std::vector<std::string> present, missing;
+  for (const std::string& c : gradient_columns)
+    (csv.has(c) ? present : missing).push_back(c);
+  std::vector<std::string> used = {"x", "y"};
+  if (z_coordinate)
+    used.push_back("z");
+  if (sites.mode != Mode::parametric) {
+    used.push_back(value);
+    used.insert(used.end(), present.begin(), present.end());
+  }
+  csv.note_unused_columns({used.begin(), used.end()}, join(used, ","));
+  if (!o.gradients_option && present.empty() && sites.mode != Mode::parametric)
+    choose_default_gradients(o, sites.mode);
+  check_gradient_options(o, sites, present, missing, fail);
   check_optimization_for_mode(o, sites);
 
   // index_of() of an absent column is columns().size(): such a column reads as 0
-  const std::size_t ix = csv.index_of("x"), iy = csv.index_of("y"), iz = csv.index_of("z"),
-                    jf = csv.index_of("f"), jx = csv.index_of("fx"), jy = csv.index_of("fy"),
-                    jz = csv.index_of("fz");
   const std::size_t none = csv.columns().size();
+  const std::size_t ix = csv.index_of("x"), iy = csv.index_of("y"),
+                    iz = z_coordinate ? csv.index_of("z") : none, jf = csv.index_of(value),
+                    jx = csv.index_of("fx"), jy = csv.index_of("fy"),
+                    jz = sites.mode == Mode::planar ? none : csv.index_of("fz");
   // planar data on the Delaunay triangulation whose gradients are estimated never read given
   // ones: keep no zeros (24 bytes a site); the mesh paths (--triangles) start from this vector
   const bool keep_gradients =
@@ -744,7 +802,7 @@ Json_object evaluate_queries(const Fit_options& o, const Sites& sites, const Fit
                                                ? std::vector<std::string>{"x", "y"}
                                                : std::vector<std::string>{"x", "y", "z"};
   const std::string expected = join(columns, ",") + " for " + mode_name(sites.mode) + " data";
-  csv.reject_unknown_columns({columns.begin(), columns.end()}, expected);
+  csv.note_unused_columns({columns.begin(), columns.end()}, expected);
   for (const std::string& c : columns)
     if (!csv.has(c))
       throw Input_error(o.query, csv.header_line(),
@@ -840,9 +898,12 @@ void finish(const Fit_options& o, const Sites& sites, const Fitted& fitted, Timi
     report.add_null("triangles_file");
   else
     report.add("triangles_file", o.triangles);
-  report.add("mode", mode_name(sites.mode))
-      .add("triangulation", fitted.triangulation)
-      .add("gradients", fitted.gradients);
+  report.add("mode", mode_name(sites.mode));
+  if (sites.value_column.empty())
+    report.add_null("value_column");
+  else
+    report.add("value_column", sites.value_column);
+  report.add("triangulation", fitted.triangulation).add("gradients", fitted.gradients);
   if (fitted.gradient_status)
     report.add("gradient_status", status_name(*fitted.gradient_status));
   else
@@ -1415,7 +1476,7 @@ int fit_command(const std::string& command, const std::vector<std::string>& args
       std::cout << fit_usage(command);
       return 0;
     }
-  const Fit_options o = parse_fit_options(command, args);
+  Fit_options o = parse_fit_options(command, args);
   Sites sites = read_sites(o);
   if (sites.mode != Mode::planar && o.triangles.empty())
     throw Input_error(o.input, sites.header_line,

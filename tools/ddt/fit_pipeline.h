@@ -108,6 +108,7 @@ struct Optimization_options {
 struct Fit_options {
   std::string command; // "fit" or "optimize", for messages and the report
   std::string input, triangles, report, grid_out, query, query_out, mesh_out, triangles_out;
+  std::string value_column; // --value-column, lower case; empty: f, or z of a height field
   bool gradients_option = false;
   Gradient_mode gradients = Gradient_mode::given;
   std::string extrapolation_name = "none";
@@ -148,11 +149,13 @@ struct Sites {
   std::vector<Point_3> points;
   std::vector<double> values;      // empty in parametric mode
   std::vector<Vector_3> gradients; // empty in parametric mode and for estimated planar gradients
+  std::string value_column;        // the input column of the values; empty in parametric mode
   Scaling scaling;                 // identity unless scale_sites() changed the data
 };
 
-/// Reads the sites and checks them against the options (mode, gradients, criterion, ...).
-Sites read_sites(const Fit_options& o);
+/// Reads the sites and checks them against the options (mode, gradients, criterion, ...). Without
+/// --gradients and without gradient columns it chooses an estimator (in `o.gradients`).
+Sites read_sites(Fit_options& o);
 
 /// Scales the sites by powers of two when the extent of their bounding box is outside
 /// [2^-40, 2^40] (squared distances and the energy's fourth powers would overflow or underflow

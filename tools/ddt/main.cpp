@@ -4,7 +4,14 @@
 #include "errors.h"
 #include "fit.h"
 #include "reconstruct.h"
+#include "suggest.h"
 #include "threads.h"
+
+#include <CGAL/version_macros.h>
+
+#include <boost/version.hpp>
+
+#include <Eigen/Core>
 
 #include <exception>
 #include <iostream>
@@ -33,6 +40,7 @@ const char* const usage =
     "\n"
     "Run 'ddt <command> --help' for the options of a command. Every command also takes\n"
     "  --threads N  the number of threads of the parallel stages (default: all cores)\n"
+    "'ddt --version' prints the version of the program and of the libraries it was built with.\n"
     "Exit status: 0 on success, 2 on bad usage or input, 1 on an internal error.\n";
 
 } // namespace
@@ -49,13 +57,23 @@ int main(int argc, char** argv) {
       std::cout << usage;
       return 0;
     }
+    if (command == "--version") {
+      std::cout << "ddt " DDT_VERSION " (Data_dependent_triangulation; CGAL " CGAL_VERSION_STR
+                   ", Boost "
+                << BOOST_VERSION / 100000 << '.' << BOOST_VERSION / 100 % 1000 << ", Eigen "
+                << EIGEN_WORLD_VERSION << '.' << EIGEN_MAJOR_VERSION << '.' << EIGEN_MINOR_VERSION
+                << ")\n";
+      return 0;
+    }
     std::vector<std::string> rest(args.begin() + 1, args.end());
     const ddt::Thread_limit threads(rest);
     if (command == "fit" || command == "optimize")
       return ddt::fit_command(command, rest);
     if (command == "reconstruct")
       return ddt::reconstruct_command(rest);
-    throw ddt::Input_error("unknown command '" + command + "' (see ddt --help)");
+    const std::vector<std::string> commands = {"fit", "optimize", "reconstruct"};
+    throw ddt::Input_error("unknown command '" + command + "'" +
+                           ddt::did_you_mean(command, commands) + " (see ddt --help)");
   } catch (const ddt::Input_error& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;

@@ -5,6 +5,7 @@
 #define DDT_TOOL_OPTIONS_H
 
 #include "errors.h"
+#include "suggest.h"
 
 #include <cstdlib>
 #include <map>
@@ -43,8 +44,10 @@ public:
         if (value.empty())
           throw Input_error("option " + name + " needs a value");
       } else {
-        throw Input_error("unknown option " + quote_input(name) + " for " + command + " (see " +
-                          command + " --help)");
+        std::vector<std::string> known(with_value.begin(), with_value.end());
+        known.insert(known.end(), flags.begin(), flags.end());
+        throw Input_error("unknown option " + quote_input(name) + " for " + command +
+                          did_you_mean(name, known) + " (see " + command + " --help)");
       }
       if (!values_.emplace(name, value).second)
         throw Input_error("option " + name + " is given twice");

@@ -84,7 +84,7 @@ template <class Point_3> Point_cloud<Point_3> read_point_cloud(const std::string
     }
   } else if (extension == "csv") {
     Csv_reader csv(path);
-    csv.reject_unknown_columns({"x", "y", "z"}, "x,y,z");
+    csv.note_unused_columns({"x", "y", "z"}, "x,y,z");
     for (const char* name : {"x", "y", "z"})
       if (!csv.has(name))
         throw Input_error(path, csv.header_line(),
