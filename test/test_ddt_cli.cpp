@@ -14,6 +14,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/optimize_triangulation_2.h>
 #include <CGAL/version_macros.h>
 
@@ -253,6 +254,57 @@ TEST_F(DdtCli, VersionNamesTheProgramAndTheLibraries) {
       << run.out;
   EXPECT_NE(run.out.find("Boost 1."), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("Eigen 3."), std::string::npos) << run.out;
+}
+
+// The sampled surface in every mesh format: CGAL reads back the OFF, OBJ and STL files as the
+// same mesh, and the legacy VTK file (our writer) has the OFF file's points, faces and values.
+TEST_F(DdtCli, MeshOutputInEveryFormatIsTheSameMesh) {
+  const std::string input = data("franke_100.csv");
+  for (const char* name : {"s.off", "s.obj", "s.stl", "s.vtk"}) {
+    const Ddt_result run = ddt({"fit", "--input", input, "--mesh-out", path(name), "--subdivisions",
+                                "2", "--report", path("r.json")});
+    ASSERT_EQ(run.status, 0) << name << run.err;
+  }
+  CGAL::Surface_mesh<K::Point_3> off, obj, stl;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path("s.off"), off));
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path("s.obj"), obj));
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path("s.stl"), stl));
+  EXPECT_EQ(off.number_of_faces(), 4 * report(path("r.json")).get<std::size_t>("triangles"));
+  for (const auto* other : {&obj, &stl}) {
+    EXPECT_EQ(other->number_of_vertices(), off.number_of_vertices());
+    EXPECT_EQ(other->number_of_faces(), off.number_of_faces());
+  }
+  EXPECT_TRUE(std::equal(off.points().begin(), off.points().end(), obj.points().begin()));
+
+  std::istringstream vtk(read_text(path("s.vtk")));
+  std::string line, word;
+  for (int i = 0; i < 4; ++i)
+    std::getline(vtk, line);
+  EXPECT_EQ(line, "DATASET POLYDATA");
+  std::size_t count = 0, entries = 0;
+  vtk >> word >> count >> line;
+  ASSERT_EQ(word, "POINTS");
+  ASSERT_EQ(count, off.number_of_vertices());
+  for (const K::Point_3& p : off.points()) {
+    double x, y, z;
+    vtk >> x >> y >> z;
+    EXPECT_EQ(K::Point_3(x, y, z), p);
+  }
+  vtk >> word >> count >> entries;
+  ASSERT_EQ(word, "POLYGONS");
+  ASSERT_EQ(count, off.number_of_faces());
+  EXPECT_EQ(entries, 4 * count);
+  for (auto f : off.faces()) {
+    std::size_t degree;
+    vtk >> degree;
+    ASSERT_EQ(degree, 3u);
+    for (auto v : off.vertices_around_face(off.halfedge(f))) {
+      std::size_t index;
+      vtk >> index;
+      EXPECT_EQ(index, std::size_t(v));
+    }
+  }
+  ASSERT_TRUE(bool(vtk));
 }
 
 TEST_F(DdtCli, FrankeDelaunayReportMatchesLibrary) {
@@ -555,6 +607,58 @@ TEST_F(DdtCli, QueriesOnPlanarData) {
   EXPECT_EQ(report(path("r.json")).get<int>("outside_queries"), 1);
 }
 
+// The quadratic is reproduced with its gradient: sx, sy are its partial derivatives; outside the
+// hull all three are nan. Also with coordinates and values scaled by 2^50 (the tool rescales
+// internally by a power of two): the same digits times 2^50, and the same gradients.
+TEST_F(DdtCli, QueryGradientsAreThoseOfTheReproducedQuadratic) {
+  write_text(path("q.csv"), "x,y\n0.5,0.5\n0.5,0.25\n0.01,0.01\n");
+  const Ddt_result run =
+      ddt({"fit", "--input", data("quadratic_diamond.csv"), "--query", path("q.csv"), "--query-out",
+           path("out.csv"), "--query-gradients", "--report", path("r.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const Csv out = read_csv(path("out.csv"));
+  ASSERT_EQ(out.header, (std::vector<std::string>{"x", "y", "s", "sx", "sy"}));
+  ASSERT_EQ(out.rows.size(), 3u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double x = out.rows[i][0], y = out.rows[i][1];
+    EXPECT_NEAR(out.rows[i][2], quadratic(x, y), 1e-10);
+    EXPECT_NEAR(out.rows[i][3], 1.1 + 1.8 * x - 1.3 * y, 1e-9);
+    EXPECT_NEAR(out.rows[i][4], -0.7 - 1.3 * x + 1.2 * y, 1e-9);
+  }
+  for (std::size_t c = 2; c < 5; ++c)
+    EXPECT_TRUE(std::isnan(out.rows[2][c]));
+
+  const Csv input = read_csv(data("quadratic_diamond.csv"));
+  ASSERT_EQ(input.header, (std::vector<std::string>{"x", "y", "f", "fx", "fy"}));
+  std::ostringstream scaled, queries;
+  scaled << std::setprecision(17) << "x,y,f,fx,fy\n";
+  for (const auto& row : input.rows) {
+    for (std::size_t c = 0; c < row.size(); ++c) // x, y, f scale by 2^50, fx, fy stay
+      scaled << (c ? "," : "") << (c < 3 ? std::ldexp(row[c], 50) : row[c]);
+    scaled << '\n';
+  }
+  write_text(path("scaled.csv"), scaled.str());
+  queries << std::setprecision(17) << "x,y\n";
+  for (std::size_t i = 0; i < 3; ++i)
+    queries << std::ldexp(out.rows[i][0], 50) << ',' << std::ldexp(out.rows[i][1], 50) << '\n';
+  write_text(path("q_scaled.csv"), queries.str());
+  const Ddt_result big = ddt({"fit", "--input", path("scaled.csv"), "--query", path("q_scaled.csv"),
+                              "--query-out", path("out_scaled.csv"), "--query-gradients"});
+  ASSERT_EQ(big.status, 0) << big.err;
+  const Csv out_scaled = read_csv(path("out_scaled.csv"));
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(out_scaled.rows[i][2], std::ldexp(out.rows[i][2], 50));
+    EXPECT_EQ(out_scaled.rows[i][3], out.rows[i][3]);
+    EXPECT_EQ(out_scaled.rows[i][4], out.rows[i][4]);
+  }
+  const Ddt_result surface = ddt({"fit", "--input", data("sharma_sha_ship.csv"), "--triangles",
+                                  data("sharma_sha_ship_triangles.txt"), "--query", path("q.csv"),
+                                  "--query-out", path("o.csv"), "--query-gradients"});
+  EXPECT_EQ(surface.status, 2);
+  EXPECT_NE(surface.err.find("--query-gradients needs planar data"), std::string::npos)
+      << surface.err;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Malformed input: exit status 2 and a message naming the file and the line.
 
@@ -657,7 +761,7 @@ TEST_F(DdtCli, BadUsageGivesExitStatus2) {
        "does not apply to x,y,z data"},
       {{"fit", "--input", ok, "--grid", "ten", "--grid-out", path("g.csv")}, "--grid"},
       {{"fit", "--input", ok, "--grid", "10"}, "--grid-out"},
-      {{"fit", "--input", ok, "--mesh-out", path("m.stl")}, ".off or .ply"},
+      {{"fit", "--input", ok, "--mesh-out", path("m.stla")}, ".off, .ply, .obj, .stl or .vtk"},
       {{"fit", "--input", ok, "--input", ok}, "twice"},
       {{"fit", "--input", dir_.string()}, "Is a directory"},
       {{"fit", "--input", ok, "--mesh-out", path("no/such/dir/m.off")}, "cannot write"},

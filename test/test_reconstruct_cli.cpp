@@ -269,8 +269,8 @@ TEST_F(Reconstruct_cli, bad_input_exits_with_status_2_and_names_the_problem) {
   expect_error({"reconstruct", "--input", path("ok.xyz"), "--surface", "clough-tocher",
                 "--control-points", "8"},
                "--control-points");
-  expect_error({"reconstruct", "--input", path("ok.xyz"), "--surface-out", path("s.stl")},
-               "expected .off, .ply or .obj");
+  expect_error({"reconstruct", "--input", path("ok.xyz"), "--surface-out", path("s.txt")},
+               "--surface-out needs a file name ending in .off, .ply, .obj, .stl or .vtk");
 }
 
 } // namespace reconstruct_cli_test

@@ -10,6 +10,7 @@
 #include "json_report.h"
 #include "optimize.h"
 #include "options.h"
+#include "progress.h"
 #include "triangles.h"
 
 #include <CGAL/Clough_tocher_interpolant_2.h>
@@ -186,7 +187,8 @@ const char* const options_text =
     "                          evaluate at the points of FILE.csv (columns x,y; x,y,z for data on\n"
     "                          a surface, evaluated at the closest point of the mesh); writes the\n"
     "                          query columns and s (sx,sy,sz in parametric mode)\n"
-    "  --mesh-out FILE.off|.ply\n"
+    "  --query-gradients       planar data: also the spline's gradient, columns s,sx,sy\n"
+    "  --mesh-out FILE.off|.ply|.obj|.stl|.vtk\n"
     "                          write the sampled spline surface: planar data as the height field\n"
     "                          (x, y, s); surface data as points of the mesh with the vertex\n"
     "                          property 'value' (kept by .ply only); parametric mode as the\n"
@@ -197,6 +199,7 @@ const char* const options_text =
     "  --triangles-out FILE    write the triangulation used, in the --triangles format\n"
     "                          (counter-clockwise in the plane; a given triangulation that\n"
     "                          ddt fit keeps, and meshes in R^3, in the orientation given)\n"
+    "  --quiet                 no progress on standard error (shown only when it is a terminal)\n"
     "  --help                  this text\n";
 
 const char* const triangulation_text =
@@ -357,7 +360,8 @@ Fit_options parse_fit_options(const std::string& command, const std::vector<std:
                                       "--value-column"};
   if (command == "fit")
     with_value.insert("--triangulation");
-  const Options options(program, args, with_value, {"--allow-large-output"});
+  const Options options(program, args, with_value,
+                        {"--allow-large-output", "--quiet", "--query-gradients"});
   Fit_options o;
   o.command = command;
   if (!options.has("--input"))
@@ -396,23 +400,21 @@ Fit_options parse_fit_options(const std::string& command, const std::vector<std:
   options.require_together("--query", "--query-out");
   o.grid = options.get_integer("--grid", 2, 100000, 0);
   o.allow_large_output = options.has("--allow-large-output");
+  if (options.has("--quiet"))
+    Timed_stage::shown() = false;
   check_output_size(std::uint64_t(o.grid) * o.grid, "grid points",
                     "--grid " + std::to_string(o.grid), o.allow_large_output);
   o.grid_out = options.get("--grid-out");
   o.query = options.get("--query");
   o.query_out = options.get("--query-out");
+  o.query_gradients = options.has("--query-gradients");
+  if (o.query_gradients && o.query.empty())
+    throw Input_error("option --query-gradients needs --query and --query-out");
   if (options.has("--subdivisions") && o.mesh_out.empty())
     throw Input_error("option --subdivisions needs --mesh-out");
   o.subdivisions = options.get_integer("--subdivisions", 1, 1000, 8);
-  if (!o.mesh_out.empty()) {
-    const std::size_t dot = o.mesh_out.rfind('.');
-    std::string extension = dot == std::string::npos ? std::string() : o.mesh_out.substr(dot + 1);
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (extension != "off" && extension != "ply")
-      throw Input_error("--mesh-out needs a file name ending in .off or .ply, got '" + o.mesh_out +
-                        "'");
-  }
+  if (!o.mesh_out.empty())
+    check_mesh_output_name("--mesh-out", o.mesh_out);
 
   o.optimization.enabled = command == "optimize";
   if (options.has("--triangulation")) {
@@ -697,6 +699,9 @@ struct Fitted {
   std::vector<std::string> value_columns;
   std::function<double()> energy;
   Batch_evaluation evaluate;
+  /// Values and gradients (columns jet_columns), where they are offered (planar data).
+  std::vector<std::string> jet_columns;
+  Batch_evaluation evaluate_jets;
   std::function<void(Mesh&, std::size_t)> sample;
 };
 
@@ -813,12 +818,15 @@ Json_object evaluate_queries(const Fit_options& o, const Sites& sites, const Fit
     queries.emplace_back(row[csv.index_of("x")], row[csv.index_of("y")],
                          columns.size() == 3 ? row[csv.index_of("z")] : 0.0);
 
-  const std::size_t m = fitted.value_columns.size();
+  const std::vector<std::string>& value_columns =
+      o.query_gradients ? fitted.jet_columns : fitted.value_columns;
+  const std::size_t m = value_columns.size();
   std::vector<double> values(queries.size() * m);
   std::vector<Query_outcome> outcomes(queries.size());
-  const Stopwatch watch;
-  fitted.evaluate(queries, values.data(), outcomes);
-  timings.evaluation += watch.seconds();
+  Timed_stage evaluation("evaluation at " + std::to_string(queries.size()) + " queries",
+                         timings.evaluation);
+  (o.query_gradients ? fitted.evaluate_jets : fitted.evaluate)(queries, values.data(), outcomes);
+  evaluation.done();
   std::size_t query_outside = 0;
   double max_squared_distance = 0;
   for (std::size_t q = 0; q < queries.size(); ++q) {
@@ -831,7 +839,7 @@ Json_object evaluate_queries(const Fit_options& o, const Sites& sites, const Fit
   }
 
   std::vector<std::string> header = columns;
-  header.insert(header.end(), fitted.value_columns.begin(), fitted.value_columns.end());
+  header.insert(header.end(), value_columns.begin(), value_columns.end());
   Csv_writer out(o.query_out, header);
   for (std::size_t q = 0; q < queries.size(); ++q) {
     std::vector<double> line = {queries[q].x(), queries[q].y()};
@@ -912,9 +920,14 @@ void finish(const Fit_options& o, const Sites& sites, const Fitted& fitted, Timi
       .add("vertices", sites.points.size())
       .add("triangles", fitted.number_of_triangles);
 
-  Stopwatch watch;
-  const double energy = optimization.energy_after ? *optimization.energy_after : fitted.energy();
-  timings.energy += watch.seconds();
+  double energy = 0;
+  if (optimization.energy_after) {
+    energy = *optimization.energy_after;
+  } else {
+    Timed_stage stage("thin-plate energy", timings.energy);
+    energy = fitted.energy();
+    stage.done();
+  }
   report.add("energy", energy)
       .add("min_angle_deg", optimization.min_angle_after
                                 ? *optimization.min_angle_after
@@ -936,9 +949,9 @@ void finish(const Fit_options& o, const Sites& sites, const Fitted& fitted, Timi
                           std::to_string(fitted.number_of_triangles) + " triangles",
                       o.allow_large_output);
     Mesh sampled;
-    watch = Stopwatch();
+    Timed_stage sampling("sampling the surface", timings.sampling);
     fitted.sample(sampled, o.subdivisions);
-    timings.sampling = watch.seconds();
+    sampling.done(std::to_string(sampled.number_of_faces()) + " triangles");
     write_mesh(o.mesh_out, sampled);
     report.add("mesh_out", Json_object()
                                .add("file", o.mesh_out)
@@ -1363,21 +1376,25 @@ void fit_planar(const Fit_options& o, const Sites& sites, const Planar_triangula
     return input_energy(sites, interpolant.thin_plate_energy<CGAL::Parallel_if_available_tag>());
   };
   // in Hilbert order on all cores (--threads); the results do not depend on the order
-  fitted.evaluate = [&](const std::vector<Point_3>& queries, double* s,
-                        std::vector<Query_outcome>& outcomes) {
-    std::vector<Point_2> scaled;
-    std::vector<std::size_t> rows; // the query of each scaled point
+  auto scaled_queries = [&](const std::vector<Point_3>& queries, std::vector<Point_2>& scaled,
+                            std::vector<std::size_t>& rows) {
     for (std::size_t i = 0; i < queries.size(); ++i) {
       const std::optional<Point_3> q = scaled_query(sites, queries[i]);
       if (q) {
         scaled.emplace_back(q->x(), q->y());
-        rows.push_back(i);
+        rows.push_back(i);                                      // the query of each scaled point
       } else if (o.extrapolation != DDT::Extrapolation::none) { // far outside the convex hull
         throw Input_error(o.query, 0,
                           "query " + format_point(queries[i], sites.mode) +
                               " is too far from the sites to extrapolate in double precision");
       }
     }
+  };
+  fitted.evaluate = [&](const std::vector<Point_3>& queries, double* s,
+                        std::vector<Query_outcome>& outcomes) {
+    std::vector<Point_2> scaled;
+    std::vector<std::size_t> rows;
+    scaled_queries(queries, scaled, rows);
     std::vector<std::optional<double>> values;
     values.reserve(scaled.size());
     interpolant.values<CGAL::Parallel_if_available_tag>(scaled, std::back_inserter(values));
@@ -1386,6 +1403,32 @@ void fit_planar(const Fit_options& o, const Sites& sites, const Planar_triangula
       outcome.inside = bool(values[k]);
       if (values[k])
         s[rows[k]] = input_value(sites, *values[k], queries[rows[k]]);
+    }
+  };
+  fitted.jet_columns = {"s", "sx", "sy"};
+  fitted.evaluate_jets = [&](const std::vector<Point_3>& queries, double* s,
+                             std::vector<Query_outcome>& outcomes) {
+    std::vector<Point_2> scaled;
+    std::vector<std::size_t> rows;
+    scaled_queries(queries, scaled, rows);
+    std::vector<std::optional<Planar_interpolant::Jet>> jets;
+    jets.reserve(scaled.size());
+    interpolant.jets<CGAL::Parallel_if_available_tag>(scaled, std::back_inserter(jets));
+    // f_input(x) = 2^v f(2^-c x): gradients scale by 2^(v - c), exactly
+    const int exponent = sites.scaling.value_exponent - sites.scaling.coordinate_exponent;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      Query_outcome& outcome = outcomes[rows[k]];
+      outcome.inside = bool(jets[k]);
+      if (!jets[k])
+        continue;
+      double* out = s + 3 * rows[k];
+      out[0] = input_value(sites, jets[k]->value, queries[rows[k]]);
+      out[1] = std::ldexp(jets[k]->gradient.x(), exponent);
+      out[2] = std::ldexp(jets[k]->gradient.y(), exponent);
+      if (!std::isfinite(out[1]) || !std::isfinite(out[2]))
+        throw Input_error(sites.origin.path, 0,
+                          "the spline's gradient at " + format_point(queries[rows[k]], sites.mode) +
+                              " is not a finite double");
     }
   };
   fitted.sample = [&](Mesh& mesh, std::size_t k) {
@@ -1417,21 +1460,22 @@ namespace {
 
 void fit_delaunay(const Fit_options& o, const Sites& sites) {
   Timings timings;
-  Stopwatch watch;
+  Timed_stage triangulation("Delaunay triangulation", timings.triangulation);
   Delaunay dt;
   build_delaunay(sites, dt);
-  timings.triangulation = watch.seconds();
+  triangulation.done(std::to_string(dt.number_of_faces()) + " triangles");
 
-  watch = Stopwatch();
   std::vector<Vector_2> gradients;
   std::optional<DDT::Gradient_estimation_status> status;
   if (o.gradients == Gradient_mode::given) {
     for (const Vector_3& g : sites.gradients)
       gradients.emplace_back(g.x(), g.y());
   } else {
+    Timed_stage stage("gradients (" + std::string(gradient_mode_name(o.gradients)) + ")",
+                      timings.gradients);
     status = estimate_planar_gradients(o.gradients, dt, sites, gradients);
+    stage.done();
   }
-  timings.gradients = watch.seconds();
   fit_planar(o, sites, dt, "delaunay", gradients, status, timings, Optimization_report());
 }
 
@@ -1481,6 +1525,10 @@ int fit_command(const std::string& command, const std::vector<std::string>& args
   if (sites.mode != Mode::planar && o.triangles.empty())
     throw Input_error(o.input, sites.header_line,
                       "surface data needs --triangles FILE (the header has a column z)");
+  if (sites.mode != Mode::planar && o.query_gradients)
+    throw Input_error(o.input, sites.header_line,
+                      "--query-gradients needs planar data (x,y,...), but the header has a "
+                      "column z");
   if (sites.mode != Mode::planar && o.grid > 0)
     throw Input_error(o.input, sites.header_line,
                       "--grid needs planar data (x,y,...), but the header has a column z");

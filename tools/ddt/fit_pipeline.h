@@ -7,6 +7,7 @@
 
 #include "errors.h"
 #include "json_report.h"
+#include "mesh_output.h"
 #include "output_files.h"
 #include "stopwatch.h"
 #include "triangles.h"
@@ -19,7 +20,6 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <array>
 #include <cmath>
@@ -115,6 +115,7 @@ struct Fit_options {
   DDT::Extrapolation extrapolation = DDT::Extrapolation::none;
   std::size_t grid = 0, subdivisions = 8;
   bool allow_large_output = false; // outputs beyond default_output_limit
+  bool query_gradients = false;    // --query-gradients: s,sx,sy at the queries
   Optimization_options optimization;
 };
 
@@ -234,17 +235,6 @@ void fit_parametric_mesh(const Fit_options& o, const Sites& sites, const Mesh& m
 
 /// The coordinates of the points as vector-valued data (by row).
 std::vector<std::array<double, 3>> coordinates_of(const std::vector<Point_3>& points);
-
-/// Writes a mesh (OFF, PLY or OBJ by extension) with full precision, complete or not at all; an
-/// unwritable path is an Input_error naming it.
-template <class M> void write_mesh(const std::string& path, const M& mesh) {
-  Staged_output file(path);
-  // probe first: CGAL's writer would add its own message on stderr for an unwritable path
-  if (!std::ofstream(file.path()) ||
-      !CGAL::IO::write_polygon_mesh(file.path(), mesh, CGAL::parameters::stream_precision(17)))
-    throw Input_error("cannot write " + path);
-  file.commit();
-}
 
 /// A thin-plate energy as reported (input units) and, where it is known, a certified enclosure
 /// [lower, upper] of it in the units of the swap criterion (the scaled data), which

@@ -6,6 +6,7 @@
 
 #include "errors.h"
 #include "fit_pipeline.h"
+#include "progress.h"
 #include "threads.h"
 
 #include <CGAL/Constrained_triangulation_2.h>
@@ -149,9 +150,10 @@ public:
     auto one_round = [&]() {
       Json_object round;
       const Energy_value before = timed_energy(energy);
-      const Stopwatch watch;
+      Timed_stage flips("edge swaps, round " + std::to_string(rounds_.size() + 1),
+                        timings_.optimization);
       const DDT::Flip_statistics s = pass(budget);
-      timings_.optimization += watch.seconds();
+      flips.done(std::to_string(s.number_of_swaps) + " swaps");
       budget -= std::min(budget, s.number_of_swaps);
       // No swap: the same triangulation with the same gradients, so the same energy (the sum is
       // deterministic) without a second pass.
@@ -226,9 +228,9 @@ public:
 
 private:
   template <class Energy> Energy_value timed_energy(Energy& energy) {
-    const Stopwatch watch;
+    Timed_stage stage("thin-plate energy", timings_.energy);
     const Energy_value e = energy();
-    timings_.energy += watch.seconds();
+    stage.done();
     return e;
   }
 
@@ -278,7 +280,7 @@ private:
 void optimize_planar(const Fit_options& o, const Sites& sites) {
   const Optimization_options& p = o.optimization;
   Timings timings;
-  Stopwatch watch;
+  Timed_stage triangulation("initial triangulation", timings.triangulation);
   Planar_triangulation tr;
   std::string initial;
   if (o.triangles.empty()) {
@@ -292,22 +294,23 @@ void optimize_planar(const Fit_options& o, const Sites& sites) {
     given_planar_triangulation(sites, list, tr);
     initial = "given";
   }
-  timings.triangulation = watch.seconds();
+  triangulation.done(initial + ", " + std::to_string(tr.number_of_faces()) + " triangles");
   const double min_angle_before = min_angle_degrees(sites, tr);
 
   std::vector<Vector_2> gradients;
   std::optional<DDT::Gradient_estimation_status> status;
   auto estimate = [&]() {
-    const Stopwatch w;
     if (o.gradients == Gradient_mode::given) {
       gradients.clear();
       for (const Vector_3& g : sites.gradients)
         gradients.emplace_back(g.x(), g.y());
-    } else {
-      status = estimate_planar_gradients(o.gradients, tr, sites, gradients);
-      release_freed_memory();
+      return;
     }
-    timings.gradients += w.seconds();
+    Timed_stage stage("gradients (" + std::string(gradient_mode_name(o.gradients)) + ")",
+                      timings.gradients);
+    status = estimate_planar_gradients(o.gradients, tr, sites, gradients);
+    release_freed_memory();
+    stage.done();
   };
   estimate();
 

@@ -8,6 +8,8 @@
 
 #include "errors.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -20,6 +22,17 @@
 #include <unistd.h>
 
 namespace ddt {
+
+/// The extension of a file name in lower case ("" if none).
+inline std::string lowercase_extension(const std::string& path) {
+  const std::size_t dot = path.find_last_of('.');
+  const std::size_t slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return std::string();
+  std::string e = path.substr(dot + 1);
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+  return e;
+}
 
 /// The most grid points, query rows, mesh vertices or triangles one output may have unless
 /// --allow-large-output is given: about 0.6 GB of CSV or 0.5 GB of OFF, and about 2 GB of memory

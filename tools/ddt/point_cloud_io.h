@@ -41,16 +41,6 @@ template <class Point_3> struct Point_cloud {
   }
 };
 
-inline std::string lowercase_extension(const std::string& path) {
-  const std::size_t dot = path.find_last_of('.');
-  const std::size_t slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-    return std::string();
-  std::string e = path.substr(dot + 1);
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-  return e;
-}
-
 template <class Point_3> Point_cloud<Point_3> read_point_cloud(const std::string& path) {
   Point_cloud<Point_3> cloud;
   cloud.path = path;

@@ -154,8 +154,9 @@ const char* const reconstruct_usage_text =
     "  --uv-out FILE           the optimized triangulation in the parameter domain (x = u,\n"
     "                          y = v, z = 0), after the mesh parameterization\n"
     "  --remesh-out FILE       the regular remesh\n"
-    "  --surface-out FILE      the smooth surface, sampled (.off, .ply or .obj)\n"
+    "  --surface-out FILE      the smooth surface, sampled\n"
     "  --control-net-out FILE  the B-spline control net (quads)\n"
+    "                          (every mesh as .off, .ply, .obj, .stl or .vtk, by the extension)\n"
     "  --report FILE.json      measures and timings of every stage\n"
     "  --reference MESH        a mesh of the true surface: distances of the result to it\n"
     "  --quiet                 no progress display on stderr\n"
@@ -297,12 +298,15 @@ Reconstruct_options parse_reconstruct_options(const std::vector<std::string>& ar
     check_output_size(std::uint64_t(o.surface_samples) * o.surface_samples, "surface vertices",
                       "--surface-samples " + std::to_string(o.surface_samples),
                       o.allow_large_output);
-  for (const std::string* out : {&o.mesh_out, &o.uv_out, &o.remesh_out, &o.surface_out})
-    if (!out->empty()) {
-      const std::string e = lowercase_extension(*out);
-      if (e != "off" && e != "ply" && e != "obj")
-        throw Input_error("cannot write '" + *out + "': expected .off, .ply or .obj");
-    }
+  const std::pair<const char*, const std::string*> outputs[] = {
+      {"--mesh-out", &o.mesh_out},
+      {"--uv-out", &o.uv_out},
+      {"--remesh-out", &o.remesh_out},
+      {"--surface-out", &o.surface_out},
+      {"--control-net-out", &o.control_net_out}};
+  for (const auto& out : outputs)
+    if (!out.second->empty())
+      check_mesh_output_name(out.first, *out.second);
   if (!o.control_net_out.empty() && o.surface == Surface_kind::clough_tocher)
     throw Input_error("--control-net-out needs a B-spline --surface");
   return o;
