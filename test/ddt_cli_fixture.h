@@ -70,8 +70,10 @@ protected:
 
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
-  /// Runs `ddt args...`; every argument is quoted for the shell.
-  Ddt_result ddt(const std::vector<std::string>& args) const {
+  /// Runs `ddt args...`; every argument is quoted for the shell. Standard input is the file
+  /// `standard_input` if given.
+  Ddt_result ddt(const std::vector<std::string>& args,
+                 const std::string& standard_input = std::string()) const {
     auto quote = [](const std::string& s) {
       std::string q = "'";
       for (char c : s)
@@ -83,6 +85,8 @@ protected:
       command += " " + quote(a);
     const std::string out = path("stdout.txt"), err = path("stderr.txt");
     command += " > " + quote(out) + " 2> " + quote(err);
+    if (!standard_input.empty())
+      command += " < " + quote(standard_input);
     const int raw = std::system(command.c_str());
     Ddt_result run;
     // a crash (signal) leaves WIFEXITED false and the status at -1, which no test expects

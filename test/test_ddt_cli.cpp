@@ -256,6 +256,46 @@ TEST_F(DdtCli, VersionNamesTheProgramAndTheLibraries) {
   EXPECT_NE(run.out.find("Eigen 3."), std::string::npos) << run.out;
 }
 
+// '-' reads the data from standard input and writes one output to standard output; the results
+// are those of the same run on files, and conflicting uses of the streams are refused.
+TEST_F(DdtCli, DashIsStandardInputAndOutput) {
+  const std::string input = data("franke_100.csv");
+  Ddt_result run = ddt({"optimize", "--input", input, "--triangles-out", path("t.txt"), "--report",
+                        path("files.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  run = ddt({"optimize", "--input", "-", "--triangles-out", "-", "--report", path("streams.json")},
+            input);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, read_text(path("t.txt")));
+  const auto files = report(path("files.json")), streams = report(path("streams.json"));
+  EXPECT_EQ(streams.get<std::string>("energy"), files.get<std::string>("energy"));
+  EXPECT_EQ(streams.get<std::string>("input"), "-");
+
+  write_text(path("bad.csv"), "x,y,f\n0,0,1\n1,0,nan\n0,1,1\n");
+  run = ddt({"fit", "--input", "-"}, path("bad.csv"));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("error: standard input:3:"), std::string::npos) << run.err;
+
+  const struct {
+    std::vector<std::string> args;
+    const char* expected;
+  } refused[] = {
+      {{"fit", "--input", "-", "--query", "-", "--query-out", path("q.csv")},
+       "--input and --query cannot both read standard input"},
+      {{"fit", "--input", input, "--triangles-out", "-"},
+       "--triangles-out - writes standard output, where the report goes by default"},
+      {{"fit", "--input", input, "--triangles-out", "-", "--report", "-"},
+       "--report and --triangles-out cannot both write standard output"},
+      {{"fit", "--input", input, "--mesh-out", "-", "--report", path("r.json")},
+       "--mesh-out needs a file name ending in"},
+  };
+  for (const auto& r : refused) {
+    run = ddt(r.args, input);
+    EXPECT_EQ(run.status, 2) << r.expected;
+    EXPECT_NE(run.err.find(r.expected), std::string::npos) << run.err;
+  }
+}
+
 // The sampled surface in every mesh format: CGAL reads back the OFF, OBJ and STL files as the
 // same mesh, and the legacy VTK file (our writer) has the OFF file's points, faces and values.
 TEST_F(DdtCli, MeshOutputInEveryFormatIsTheSameMesh) {

@@ -141,9 +141,11 @@ void given_triangulation(const std::vector<Point_2>& points,
                          Planar_triangulation& tr) {
   Constrained_triangulation ct;
   std::vector<Constrained_triangulation::Vertex_handle> handles;
+  Constrained_triangulation::Face_handle hint; // consecutive rows are often near each other
   for (std::size_t i = 0; i < points.size(); ++i) {
-    handles.push_back(ct.insert(points[i]));
+    handles.push_back(ct.insert(points[i], hint));
     handles.back()->info() = i;
+    hint = handles.back()->face();
   }
   std::set<std::pair<std::size_t, std::size_t>> edges;
   for (const auto& t : triangles)
@@ -212,7 +214,9 @@ void Planar_fit::estimate_gradients() {
     gradients_ = samples_.gradients;
     return;
   }
-  gradients_.assign(number_of_columns(), std::vector<Vector_2>(number_of_points()));
+  // allocated once: the swap criterion keeps pointers to these columns across re-estimations
+  if (gradients_.empty())
+    gradients_.assign(number_of_columns(), std::vector<Vector_2>(number_of_points()));
   status_.assign(number_of_columns(), DDT::Gradient_estimation_status::ok);
   for (std::size_t j = 0; j < number_of_columns(); ++j) {
     const Column_map<double> values{&samples_.columns[j]};
@@ -308,10 +312,12 @@ Finite_queries finite_queries(const double* xy, std::size_t k) {
   return q;
 }
 
-void check_extrapolated(double value, const Point_2& q) {
+/// A value that is not finite is an error, never a result (NaN is kept for "outside").
+void check_finite_result(double value, const Point_2& q) {
   if (!std::isfinite(value))
-    throw Planar_fit_error("query " + format_point(q) +
-                           " is too far from the points to extrapolate in double precision");
+    throw Planar_fit_error("the spline at query " + format_point(q) +
+                           " is not a finite double (the query is too far from the points to "
+                           "extrapolate, or the data overflow double precision there)");
 }
 
 } // namespace
@@ -327,7 +333,7 @@ void Planar_fit::evaluate(const double* xy, std::size_t k, double fill, double* 
     interpolants_[j].values<CGAL::Parallel_if_available_tag>(q.points, std::back_inserter(values));
     for (std::size_t i = 0; i < q.rows.size(); ++i)
       if (values[i]) {
-        check_extrapolated(*values[i], q.points[i]);
+        check_finite_result(*values[i], q.points[i]);
         out[q.rows[i] * m + j] = *values[i];
       }
   }
@@ -349,7 +355,7 @@ void Planar_fit::evaluate_jets(const double* xy, std::size_t k, double fill, dou
       if (!jets[i])
         continue;
       const Interpolant::Jet& jet = *jets[i];
-      check_extrapolated(jet.value + jet.gradient.x() + jet.gradient.y(), q.points[i]);
+      check_finite_result(jet.value + jet.gradient.x() + jet.gradient.y(), q.points[i]);
       const std::size_t at = q.rows[i] * m + j;
       values[at] = jet.value;
       gradients[2 * at] = jet.gradient.x();

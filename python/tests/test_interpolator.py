@@ -226,6 +226,25 @@ def test_delaunay_criterion_from_any_triangulation_gives_the_delaunay_triangulat
     assert triangle_set(back["triangles"]) == triangle_set(scipy.spatial.Delaunay(p).simplices)
 
 
+@pytest.mark.parametrize("estimator", ["local", "global-curvature"])
+def test_reestimation_rounds_lower_the_energy_of_their_own_gradients(estimator):
+    p = random_points(300, 24)
+    values = franke(p)
+    f = ddt.CloughTocher2DInterpolator(p, values, gradient_estimator=estimator,
+                                       triangulation="ddt", reestimate=4)
+    rounds = f.statistics["rounds"]
+    assert 1 < len(rounds) <= 4
+    assert all(r["energy_after"] < r["energy_before"] for r in rounds if r["swaps"] > 0)
+    assert f.statistics["swaps"] == sum(r["swaps"] for r in rounds)
+    if rounds[-1]["swaps"] == 0:  # converged: the gradients are the estimate on the result
+        again = ddt.CloughTocher2DInterpolator(p, values, gradient_estimator=estimator,
+                                               triangulation=f.triangles)
+        # the local fits use nearest neighbours only; the curvature iteration's last digits
+        # depend on the order of the vertices in storage
+        np.testing.assert_allclose(again.vertex_gradients, f.vertex_gradients, rtol=0,
+                                   atol=0 if estimator == "local" else 1e-5)
+
+
 @pytest.mark.skipif("DDT_EXE" not in os.environ, reason="the ddt program is not built")
 def test_the_module_and_the_ddt_program_build_the_same_ddt(tmp_path):
     p = random_points(250, 16)

@@ -82,15 +82,16 @@ inline std::string join(const std::vector<std::string>& items, const std::string
 }
 
 /// The lines of a text file that carry content, with their 1-based numbers: blank lines and lines
-/// starting with '#' are skipped.
+/// starting with '#' are skipped. The path "-" is standard input (named so in messages).
 class Line_reader {
 public:
-  explicit Line_reader(const std::string& path) : path_(path), in_(path) {
+  explicit Line_reader(const std::string& path)
+      : path_(path == "-" ? "standard input" : path), in_(path == "-" ? "/dev/stdin" : path) {
     if (!in_)
-      throw Input_error("cannot read " + path + ": " + std::strerror(errno));
+      throw Input_error("cannot read " + path_ + ": " + std::strerror(errno));
     // a directory opens fine on Linux and only fails on the first read
     if (std::filesystem::is_directory(path))
-      throw Input_error("cannot read " + path + ": " + std::strerror(EISDIR));
+      throw Input_error("cannot read " + path_ + ": " + std::strerror(EISDIR));
   }
   const std::string& path() const { return path_; }
   std::size_t line_number() const { return line_number_; }

@@ -152,15 +152,17 @@ const char* const input_text =
 
 const char* const options_text =
     "Options:\n"
-    "  --input FILE.csv        the data (required)\n"
+    "  --input FILE.csv        the data (required); '-' reads standard input, and '-' for one\n"
+    "                          of the CSV or triangle outputs writes standard output (then\n"
+    "                          give --report FILE)\n"
     "  --value-column NAME     the column of the values (default f; z for x,y,z data without\n"
     "                          --triangles)\n"
     "  --triangles FILE        use this triangulation instead of Delaunay: one triangle a line,\n"
     "                          three 0-based row indices of the input (commas or spaces); it\n"
     "                          must be a manifold, consistently oriented mesh of non-degenerate\n"
     "                          triangles using every row (planar: not folded or overlapping)\n"
-    "  --gradients MODE        the vertex gradients (not for x,y,z data, whose gradients come\n"
-    "                          from the vertex normals):\n"
+    "  --gradients MODE        the vertex gradients (not for x,y,z surfaces with --triangles,\n"
+    "                          whose gradients come from the vertex normals):\n"
     "                            given (default if the input has them): the columns\n"
     "                              fx,fy(,fz)\n"
     "                            local: Renka's local weighted quadratic fits to the 13 nearest\n"
@@ -349,6 +351,37 @@ std::string fit_usage(const std::string& command) {
   return s;
 }
 
+namespace {
+
+/// "-" is standard input for one of the inputs and standard output for one of the outputs, which
+/// the report leaves free only when it goes to a file (--report FILE).
+void check_standard_streams(const Fit_options& o) {
+  std::vector<std::string> readers, writers;
+  const std::pair<const char*, const std::string*> inputs[] = {
+      {"--input", &o.input}, {"--triangles", &o.triangles}, {"--query", &o.query}};
+  const std::pair<const char*, const std::string*> outputs[] = {
+      {"--report", &o.report},
+      {"--grid-out", &o.grid_out},
+      {"--query-out", &o.query_out},
+      {"--triangles-out", &o.triangles_out}};
+  for (const auto& in : inputs)
+    if (*in.second == "-")
+      readers.push_back(in.first);
+  for (const auto& out : outputs)
+    if (*out.second == "-")
+      writers.push_back(out.first);
+  if (readers.size() > 1)
+    throw Input_error(join(readers, " and ") + " cannot both read standard input ('-')");
+  if (writers.size() > 1)
+    throw Input_error(join(writers, " and ") + " cannot both write standard output ('-')");
+  if (!writers.empty() && writers[0] != "--report" && o.report.empty())
+    throw Input_error(writers[0] +
+                      " - writes standard output, where the report goes by default: give "
+                      "--report FILE");
+}
+
+} // namespace
+
 Fit_options parse_fit_options(const std::string& command, const std::vector<std::string>& args) {
   const std::string program = "ddt " + command;
   std::set<std::string> with_value = {"--input",         "--triangles",    "--gradients",
@@ -415,6 +448,7 @@ Fit_options parse_fit_options(const std::string& command, const std::vector<std:
   o.subdivisions = options.get_integer("--subdivisions", 1, 1000, 8);
   if (!o.mesh_out.empty())
     check_mesh_output_name("--mesh-out", o.mesh_out);
+  check_standard_streams(o);
 
   o.optimization.enabled = command == "optimize";
   if (options.has("--triangulation")) {
@@ -551,7 +585,7 @@ Sites read_sites(Fit_options& o) {
       fail(std::string("no column '") + name +
            "' (expected x,y,f,fx,fy or x,y,z,f,fx,fy,fz or x,y,z)");
   Sites sites;
-  sites.origin.path = o.input;
+  sites.origin.path = csv.path(); // "standard input" for "-"
   sites.header_line = csv.header_line();
   const std::string value = value_column_of(o, csv);
   const bool z_coordinate = csv.has("z") && value != "z";

@@ -54,12 +54,15 @@ inline void check_output_size(std::uint64_t items, const std::string& what,
 /// as the final name, so that writers choosing a format by extension still work); `commit()`
 /// renames it into place. Without commit (an exception unwinding) the temporary file is removed.
 /// A target that is a symbolic link or not a regular file (/dev/stdout, a pipe) is written in
-/// place.
+/// place; so is "-", standard output.
 class Staged_output {
 public:
   explicit Staged_output(const std::string& final_path)
-      : final_(final_path), direct_(is_special_file(final_path)),
-        temporary_(direct_ ? final_path : temporary_name(final_path)) {}
+      : final_(final_path == "-" ? "standard output" : final_path),
+        direct_(final_path == "-" || is_special_file(final_path)),
+        temporary_(final_path == "-" ? "/dev/stdout"
+                   : direct_         ? final_path
+                                     : temporary_name(final_path)) {}
   Staged_output(const Staged_output&) = delete;
   Staged_output& operator=(const Staged_output&) = delete;
   ~Staged_output() {
