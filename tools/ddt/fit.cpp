@@ -525,11 +525,11 @@ std::string value_column_of(const Fit_options& o, const Csv_reader& csv) {
 /// Without --gradients and without gradient columns the gradients are estimated: as SciPy does on
 /// the Delaunay triangulation, by local fits on given triangles, in the tangent planes on a
 /// surface.
-void choose_default_gradients(Fit_options& o, Mode mode) {
+void choose_default_gradients(Fit_options& o, Mode mode, const std::string& input_name) {
   o.gradients = mode == Mode::surface ? Gradient_mode::tangent_plane
                 : o.triangles.empty() ? Gradient_mode::global_curvature
                                       : Gradient_mode::local;
-  std::cerr << "note: " << o.input
+  std::cerr << "note: " << input_name
             << ": no gradient columns: estimating the gradients (--gradients "
             << gradient_mode_name(o.gradients) << ")\n";
 }
@@ -610,7 +610,7 @@ Sites read_sites(Fit_options& o) {
   }
   csv.note_unused_columns({used.begin(), used.end()}, join(used, ","));
   if (!o.gradients_option && present.empty() && sites.mode != Mode::parametric)
-    choose_default_gradients(o, sites.mode);
+    choose_default_gradients(o, sites.mode, csv.path());
   check_gradient_options(o, sites, present, missing, fail);
   check_optimization_for_mode(o, sites);
 
