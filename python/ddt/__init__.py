@@ -21,7 +21,8 @@ import numpy as np
 
 from . import _ddt
 
-__all__ = ["CloughTocher2DInterpolator", "data_dependent_triangulation", "InputError"]
+__all__ = ["CloughTocher2DInterpolator", "SurfaceInterpolator", "data_dependent_triangulation",
+           "InputError"]
 
 __version__ = _ddt.__version__
 
@@ -227,3 +228,103 @@ def data_dependent_triangulation(points, values, gradients=None, *, criterion="e
                                    reestimate=reestimate)
     return {"triangles": f.triangles, "gradients": f.vertex_gradients, "energy": f.energy,
             "statistics": f.statistics}
+
+
+class SurfaceInterpolator:
+    """C1 Clough-Tocher spline on a triangle mesh in R^3 (Sharma and Sha: each triangle carries
+    the element in its own plane, no projection).
+
+    Parameters
+    ----------
+    points : (n, 3) array-like
+        The vertices; no two equal.
+    triangles : (t, 3) array of int
+        Rows of ``points``: a manifold, consistently oriented mesh of proper triangles that uses
+        every point.
+    values : (n, ...) array-like, optional
+        Data at the vertices, interpolated componentwise. Without values the surface itself is
+        interpolated: its coordinates, with the projectors I - n n^T of the vertex normals as
+        gradients, make a C1 surface through the points.
+    gradients : (n, ..., 3) array-like, optional
+        Gradients of the values at the vertices; without them they are fitted in the tangent
+        planes (quadratic fits over the vertices' 2-rings).
+
+    Queries are evaluated at their closest point of the mesh; calls on one object are serialised.
+    """
+
+    def __init__(self, points, triangles, values=None, gradients=None):
+        self.points = np.asarray(points, dtype=np.float64)
+        if self.points.ndim != 2 or self.points.shape[1] != 3:
+            raise ValueError(f"points must have shape (n, 3), got {self.points.shape}")
+        triangles = np.asarray(triangles)
+        if triangles.ndim != 2 or triangles.shape[1] != 3 or triangles.dtype.kind not in "iu":
+            raise ValueError(f"triangles must be integers of shape (t, 3), got "
+                             f"{triangles.dtype} {triangles.shape}")
+        n = self.points.shape[0]
+        self.values_shape = None
+        columns = None
+        if values is not None:
+            values = np.asarray(values, dtype=np.float64)
+            if values.ndim == 0 or values.shape[0] != n:
+                raise ValueError(f"values must have shape ({n}, ...), got {values.shape}")
+            self.values_shape = values.shape[1:]
+            columns = np.ascontiguousarray(values.reshape(n, -1))
+            if gradients is not None:
+                gradients = np.asarray(gradients, dtype=np.float64)
+                if gradients.shape != values.shape + (3,):
+                    raise ValueError(f"gradients must have shape {values.shape + (3,)}, got "
+                                     f"{gradients.shape}")
+                gradients = np.ascontiguousarray(gradients.reshape(n, -1, 3))
+        elif gradients is not None:
+            raise ValueError("gradients without values: the surface itself takes its gradients "
+                             "from the vertex normals")
+        self._fit = _ddt.SurfaceFit(np.ascontiguousarray(self.points),
+                                    np.ascontiguousarray(triangles, dtype=np.int64), columns,
+                                    gradients)
+
+    def _shape(self):
+        return (3,) if self.values_shape is None else self.values_shape
+
+    def __call__(self, xi):
+        """The spline at the closest point of the mesh to each query (..., 3): values
+        (..., *values.shape[1:]), or points of the smooth surface (..., 3) without values."""
+        return self.evaluate(xi)[0]
+
+    def evaluate(self, xi):
+        """(values, distances): as ``__call__``, and each query's distance to the mesh."""
+        xi = np.asarray(xi, dtype=np.float64)
+        if xi.ndim == 0 or xi.shape[-1] != 3:
+            raise ValueError(f"query points must have shape (..., 3), got {xi.shape}")
+        values, squared = self._fit.evaluate(np.ascontiguousarray(xi.reshape(-1, 3)))
+        return (values.reshape(xi.shape[:-1] + self._shape()),
+                np.sqrt(squared).reshape(xi.shape[:-1]))
+
+    @property
+    def energy(self):
+        """Thin-plate energy (of each value component; of the surface: the sum over the three
+        coordinates)."""
+        e = np.asarray(self._fit.energies)
+        if self.values_shape is None:
+            return float(e[0])
+        return float(e[0]) if self.values_shape == () else e.reshape(self.values_shape)
+
+    def sample(self, subdivisions=8):
+        """The spline sampled with each triangle split into subdivisions^2: (points (V, 3),
+        triangles (F, 3), values (V, ...) or None for the surface itself)."""
+        points, triangles, values = self._fit.sample(int(subdivisions))
+        if values is not None:
+            values = values.reshape((len(points),) + self.values_shape)
+        return points, triangles, values
+
+    @property
+    def vertex_gradients(self):
+        """The gradients used at the vertices, (n, *values.shape[1:], 3); None for the surface."""
+        if self.values_shape is None:
+            return None
+        g = self._fit.vertex_gradients
+        return g.reshape((self.points.shape[0],) + self.values_shape + (3,))
+
+    @property
+    def gradient_status(self):
+        """The tangent-plane fits' status per value column; empty for given gradients."""
+        return list(self._fit.gradient_status)

@@ -24,14 +24,6 @@ std::string format_double(double x) {
   return buffer;
 }
 
-void check_finite(const double* data, std::size_t n, std::size_t per_row, const char* what) {
-  for (std::size_t i = 0; i < n * per_row; ++i)
-    if (!std::isfinite(data[i]))
-      throw Planar_fit_error(std::string(what) + " of point " + std::to_string(i / per_row) +
-                             " is " + format_double(data[i]) +
-                             ": every coordinate, value and gradient must be finite");
-}
-
 /// Exact duplicates would give two values at one point; they are reported, never merged.
 void check_distinct(const std::vector<Point_2>& points) {
   std::vector<std::size_t> order(points.size());
@@ -71,6 +63,14 @@ void check_extent(const std::vector<Point_2>& points) {
 }
 
 } // namespace
+
+void check_finite(const double* data, std::size_t n, std::size_t per_row, const char* what) {
+  for (std::size_t i = 0; i < n * per_row; ++i)
+    if (!std::isfinite(data[i]))
+      throw Planar_fit_error(std::string(what) + " of point " + std::to_string(i / per_row) +
+                             " is " + format_double(data[i]) +
+                             ": every coordinate, value and gradient must be finite");
+}
 
 std::string format_point(const Point_2& p) {
   return "(" + format_double(p.x()) + ", " + format_double(p.y()) + ")";

@@ -46,6 +46,9 @@ struct Planar_samples {
 Planar_samples make_planar_samples(const double* xy, std::size_t n, const double* values,
                                    std::size_t m, const double* gradients);
 
+/// Throws unless the n x per_row numbers are finite; `what` names them ("a value").
+void check_finite(const double* data, std::size_t n, std::size_t per_row, const char* what);
+
 /// "(x, y)" with the shortest decimal that reads back as the same double.
 std::string format_point(const Point_2& p);
 

@@ -6,6 +6,7 @@
 // is already float64 or int64 and C-contiguous. The GIL is released for all the work; the caller's
 // arrays are read (copied into the fit, or as queries), never written.
 #include "Planar_fit.h"
+#include "Surface_fit.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -17,6 +18,7 @@ namespace py = pybind11;
 namespace DDT = CGAL::Data_dependent_triangulation;
 using ddt_python::Fit_settings;
 using ddt_python::Planar_fit;
+using ddt_python::Surface_fit;
 
 namespace {
 
@@ -148,6 +150,56 @@ std::vector<std::string> gradient_status(const Planar_fit& fit) {
   return names;
 }
 
+/// points (n, 3), triangles (t, 3), values (n, m) or None, gradients (n, m, 3) or None.
+std::unique_ptr<Surface_fit> make_surface_fit(const Doubles& points, const Indices& triangles,
+                                              const std::optional<Doubles>& values,
+                                              const std::optional<Doubles>& gradients) {
+  const auto rows = triangle_rows(triangles);
+  const std::size_t n = std::size_t(points.shape(0));
+  const std::size_t m = values ? std::size_t(values->shape(1)) : 0;
+  const double* xyz = points.data();
+  const double* f = values ? values->data() : nullptr;
+  const double* g = gradients ? gradients->data() : nullptr;
+  py::gil_scoped_release release;
+  return std::make_unique<Surface_fit>(xyz, n, rows, f, m, g);
+}
+
+py::tuple evaluate_surface(const Surface_fit& fit, const Doubles& xi) {
+  const std::size_t k = std::size_t(xi.shape(0)), m = fit.number_of_columns();
+  py::array_t<double> values({k, m}), distances(k);
+  const double* xyz = xi.data();
+  double* v = values.mutable_data();
+  double* d = distances.mutable_data();
+  {
+    py::gil_scoped_release release;
+    fit.evaluate(xyz, k, v, d);
+  }
+  return py::make_tuple(values, distances);
+}
+
+py::tuple sample_surface(const Surface_fit& fit, std::size_t subdivisions) {
+  if (subdivisions < 1 || subdivisions > 1000)
+    throw ddt_python::Planar_fit_error("subdivisions must be between 1 and 1000");
+  std::vector<double> points, values;
+  std::vector<std::array<std::size_t, 3>> triangles;
+  {
+    py::gil_scoped_release release;
+    fit.sample(subdivisions, points, triangles, values);
+  }
+  const std::size_t count = points.size() / 3;
+  py::array_t<double> p({count, std::size_t(3)});
+  std::copy(points.begin(), points.end(), p.mutable_data());
+  py::array_t<std::int64_t> t({triangles.size(), std::size_t(3)});
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      t.mutable_at(i, c) = std::int64_t(triangles[i][c]);
+  if (fit.parametric())
+    return py::make_tuple(p, t, py::none());
+  py::array_t<double> v({count, fit.number_of_columns()});
+  std::copy(values.begin(), values.end(), v.mutable_data());
+  return py::make_tuple(p, t, v);
+}
+
 } // namespace
 
 PYBIND11_MODULE(_ddt, m) {
@@ -176,4 +228,27 @@ PYBIND11_MODULE(_ddt, m) {
                              py::call_guard<py::gil_scoped_release>())
       .def_property_readonly("gradient_status", &gradient_status)
       .def_property_readonly("statistics", &statistics);
+
+  py::class_<Surface_fit>(m, "SurfaceFit")
+      .def(py::init(&make_surface_fit), py::arg("points"), py::arg("triangles"), py::arg("values"),
+           py::arg("gradients"))
+      .def("evaluate", &evaluate_surface, py::arg("xi"))
+      .def("sample", &sample_surface, py::arg("subdivisions"))
+      .def_property_readonly("energies", &Surface_fit::energies,
+                             py::call_guard<py::gil_scoped_release>())
+      .def_property_readonly("vertex_gradients",
+                             [](const Surface_fit& fit) {
+                               const std::vector<double> g = fit.vertex_gradients();
+                               py::array_t<double> out({fit.number_of_points(),
+                                                        g.size() / 3 / fit.number_of_points(),
+                                                        std::size_t(3)});
+                               std::copy(g.begin(), g.end(), out.mutable_data());
+                               return out;
+                             })
+      .def_property_readonly("gradient_status", [](const Surface_fit& fit) {
+        std::vector<std::string> names;
+        for (DDT::Gradient_estimation_status s : fit.gradient_status())
+          names.push_back(DDT::status_name(s));
+        return names;
+      });
 }
