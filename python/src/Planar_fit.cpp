@@ -3,13 +3,13 @@
 
 #include "Planar_fit.h"
 
-#include <CGAL/Constrained_triangulation_2.h>
 #include <CGAL/Data_dependent_triangulation/Delaunay_criterion_2.h>
 #include <CGAL/Data_dependent_triangulation/Dyn_levin_rippa_criterion_2.h>
 #include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_2.h>
 #include <CGAL/Data_dependent_triangulation/estimate_gradients_global_energy.h>
 #include <CGAL/Data_dependent_triangulation/estimate_gradients_local_fit.h>
 #include <CGAL/Data_dependent_triangulation/estimate_gradients_minimum_curvature.h>
+#include <CGAL/Data_dependent_triangulation/internal/Triangulation_from_triangles.h>
 #include <CGAL/Data_dependent_triangulation/optimize_with_reestimation.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/optimize_triangulation_2.h>
@@ -18,7 +18,6 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
-#include <set>
 #include <utility>
 
 namespace ddt_python {
@@ -26,8 +25,6 @@ namespace ddt_python {
 namespace {
 
 typedef CGAL::Delaunay_triangulation_2<K, Tds> Delaunay;
-typedef CGAL::Constrained_triangulation_2<K, Tds, CGAL::No_constraint_intersection_tag>
-    Constrained_triangulation;
 
 template <class T>
 T parse_name(const std::string& option, const std::string& name,
@@ -133,40 +130,24 @@ void delaunay_triangulation(const std::vector<Point_2>& points, Planar_triangula
   tr.swap(dt); // the Delaunay triangulation becomes the flippable one, without a copy
 }
 
-/// The given triangles as a Triangulation_2, which covers the convex hull of its vertices: every
-/// edge is inserted as a constraint, and the constrained triangulation must then consist of
-/// exactly the given triangles.
+/// The given triangles as a Triangulation_2, which covers the convex hull of its vertices: the
+/// triangles must too.
 void given_triangulation(const std::vector<Point_2>& points,
                          const std::vector<std::array<std::size_t, 3>>& triangles,
                          Planar_triangulation& tr) {
-  Constrained_triangulation ct;
-  std::vector<Constrained_triangulation::Vertex_handle> handles;
-  Constrained_triangulation::Face_handle hint; // consecutive rows are often near each other
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    handles.push_back(ct.insert(points[i], hint));
-    handles.back()->info() = i;
-    hint = handles.back()->face();
-  }
-  std::set<std::pair<std::size_t, std::size_t>> edges;
-  for (const auto& t : triangles)
-    for (int k = 0; k < 3; ++k)
-      edges.emplace(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]));
-  try {
-    for (const auto& e : edges)
-      ct.insert_constraint(handles[e.first], handles[e.second]);
-  } catch (const Constrained_triangulation::Intersection_of_constraints_exception&) {
+  std::size_t hull_faces = 0;
+  switch (DDT::internal::triangulation_from_triangles(points, triangles, tr, hull_faces)) {
+  case DDT::internal::Triangles_as_triangulation::ok:
+    return;
+  case DDT::internal::Triangles_as_triangulation::crossing_edges:
     throw Planar_fit_error("the given triangles overlap: two of their edges cross");
+  case DDT::internal::Triangles_as_triangulation::not_the_hull:
+    break;
   }
-  bool same = ct.dimension() == 2 && ct.number_of_faces() == triangles.size();
-  for (std::size_t t = 0; same && t < triangles.size(); ++t)
-    same = ct.is_face(handles[triangles[t][0]], handles[triangles[t][1]], handles[triangles[t][2]]);
-  if (!same)
-    throw Planar_fit_error(
-        "the " + std::to_string(triangles.size()) +
-        " given triangles are not a triangulation of the convex hull of the points (one has " +
-        std::to_string(ct.dimension() == 2 ? ct.number_of_faces() : 0) +
-        " triangles and uses every point)");
-  tr = ct;
+  throw Planar_fit_error("the " + std::to_string(triangles.size()) +
+                         " given triangles are not a triangulation of the convex hull of the "
+                         "points (one has " +
+                         std::to_string(hull_faces) + " triangles and uses every point)");
 }
 
 /// A gradient that is not finite is never `ok`: the column's gradients become zero.

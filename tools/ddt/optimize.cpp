@@ -16,6 +16,7 @@
 #include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_2.h>
 #include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_3.h>
 #include <CGAL/Data_dependent_triangulation/internal/Filtered_thin_plate_energy.h>
+#include <CGAL/Data_dependent_triangulation/internal/Triangulation_from_triangles.h>
 #include <CGAL/Data_dependent_triangulation/optimize_with_reestimation.h>
 #include <CGAL/optimize_triangle_mesh.h>
 #include <CGAL/optimize_triangulation_2.h>
@@ -49,43 +50,26 @@ bool optimize_supports(Criterion criterion) {
 
 namespace {
 
-typedef CGAL::Constrained_triangulation_2<K, Tds, CGAL::No_constraint_intersection_tag>
-    Constrained_triangulation;
-
-/// The given planar triangles as a Triangulation_2. A Triangulation_2 covers the convex hull of
-/// its vertices, so the triangles must too: every edge is inserted as a constraint, and the
-/// constrained triangulation must then consist of exactly the given triangles.
+/// The given planar triangles as a Triangulation_2, which covers the convex hull of its vertices:
+/// the triangles must too.
 void given_planar_triangulation(const Sites& sites, const Triangle_list& list,
                                 Planar_triangulation& tr) {
-  Constrained_triangulation ct;
-  std::vector<Constrained_triangulation::Vertex_handle> handles;
-  Constrained_triangulation::Face_handle hint;
-  for (std::size_t i = 0; i < sites.points.size(); ++i) {
-    handles.push_back(ct.insert(Point_2(sites.points[i].x(), sites.points[i].y()), hint));
-    handles.back()->info() = i;
-    hint = handles.back()->face();
-  }
-  std::set<std::pair<std::size_t, std::size_t>> edges;
-  for (const Triangle& t : list.triangles)
-    for (int k = 0; k < 3; ++k)
-      edges.emplace(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]));
-  for (const auto& e : edges)
-    ct.insert_constraint(handles[e.first], handles[e.second]);
-  bool same = ct.number_of_faces() == list.triangles.size();
-  for (std::size_t t = 0; same && t < list.triangles.size(); ++t) {
-    const Triangle& v = list.triangles[t];
-    same = ct.is_face(handles[v[0]], handles[v[1]], handles[v[2]]);
-  }
-  if (!same)
+  std::vector<Point_2> points;
+  points.reserve(sites.points.size());
+  for (const Point_3& p : sites.points)
+    points.emplace_back(p.x(), p.y());
+  std::size_t hull_faces = 0;
+  // crossing edges were refused when the triangles were read (no overlap, no fold)
+  if (DDT::internal::triangulation_from_triangles(points, list.triangles, tr, hull_faces) !=
+      DDT::internal::Triangles_as_triangulation::ok)
     throw Input_error(list.path, 0,
                       "the " + std::to_string(list.triangles.size()) +
                           " triangles do not cover the convex hull of the sites (a "
                           "triangulation of the hull has " +
-                          std::to_string(ct.number_of_faces()) +
+                          std::to_string(hull_faces) +
                           "): planar data are optimized as a triangulation of the convex hull; "
                           "to optimize over another domain, give the sites as data on a surface "
                           "(columns x,y,z,f,... with z = 0)");
-  tr = ct;
 }
 
 DDT::Dyn_levin_rippa_cost dyn_levin_rippa_cost(Criterion criterion) {
