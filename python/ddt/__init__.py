@@ -13,8 +13,8 @@ swaps, derivatives, Hessians and the thin-plate energy of the spline::
     f = ddt.CloughTocher2DInterpolator(points, values, triangulation="ddt")
     f(0.5, 0.5), f.gradient([[0.5, 0.5]]), f.energy, f.statistics["swaps"]
 
-All work runs in C++ on all cores without the GIL; the caller's arrays are copied, never
-modified. Bad input raises ValueError with a message that names the problem and the rows.
+All work runs in C++ without the GIL (the planar interpolator's on all cores; queries on a
+surface one at a time); the caller's arrays are copied, never modified. Bad input raises ValueError with a message that names the problem and the rows.
 """
 
 import numpy as np

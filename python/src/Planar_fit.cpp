@@ -150,17 +150,6 @@ void given_triangulation(const std::vector<Point_2>& points,
                          std::to_string(hull_faces) + " triangles and uses every point)");
 }
 
-/// A gradient that is not finite is never `ok`: the column's gradients become zero.
-DDT::Gradient_estimation_status finite_or_zero(DDT::Gradient_estimation_status status,
-                                               std::vector<Vector_2>& gradients) {
-  for (const Vector_2& g : gradients)
-    if (!(std::isfinite(g.x()) && std::isfinite(g.y()))) {
-      std::fill(gradients.begin(), gradients.end(), CGAL::NULL_VECTOR);
-      return DDT::Gradient_estimation_status::non_finite_result;
-    }
-  return status;
-}
-
 } // namespace
 
 Planar_fit::Planar_fit(Planar_samples samples, const Fit_settings& settings)

@@ -26,24 +26,12 @@ std::string format_double(double x) {
 
 /// Exact duplicates would give two values at one point; they are reported, never merged.
 void check_distinct(const std::vector<Point_2>& points) {
-  std::vector<std::size_t> order(points.size());
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return std::make_tuple(points[a].x(), points[a].y(), a) <
-           std::make_tuple(points[b].x(), points[b].y(), b);
-  });
-  std::size_t duplicates = 0, first = 0, second = points.size();
-  for (std::size_t k = 1; k < order.size(); ++k)
-    if (points[order[k]] == points[order[k - 1]]) {
-      ++duplicates;
-      if (order[k] < second)
-        std::tie(first, second) = std::make_tuple(order[k - 1], order[k]);
-    }
-  if (duplicates > 0)
-    throw Planar_fit_error("point " + std::to_string(second) + " " + format_point(points[second]) +
-                           " is an exact duplicate of point " + std::to_string(first) +
+  if (const std::optional<Duplicate_points> d = find_duplicate_points(points))
+    throw Planar_fit_error("point " + std::to_string(d->second) + " " +
+                           format_point(points[d->second]) + " is an exact duplicate of point " +
+                           std::to_string(d->first) +
                            "; duplicates are never merged: remove or perturb one (" +
-                           std::to_string(duplicates) + " duplicate(s) in all)");
+                           std::to_string(d->count) + " duplicate(s) in all)");
 }
 
 /// Squared distances and the energy's fourth powers of coordinate differences stay normal

@@ -4,18 +4,24 @@
 // Planar samples as the Python module receives them, checked: at least three points, finite
 // coordinates, values and gradients, no two points equal, an extent at which squared distances
 // and the energy's fourth powers neither overflow nor underflow. Collinear points are found when
-// the triangulation is built (Planar_fit).
+// the triangulation is built (Planar_fit). Also the checks that Surface_fit shares.
 #ifndef DDT_PYTHON_PLANAR_SAMPLES_H
 #define DDT_PYTHON_PLANAR_SAMPLES_H
 
 #include <CGAL/Constrained_triangulation_face_base_2.h>
+#include <CGAL/Data_dependent_triangulation/Gradient_estimation.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace ddt_python {
@@ -45,6 +51,46 @@ struct Planar_samples {
 /// Copies and checks row-major arrays: `xy` n x 2, `values` n x m, `gradients` n x m x 2 or null.
 Planar_samples make_planar_samples(const double* xy, std::size_t n, const double* values,
                                    std::size_t m, const double* gradients);
+
+/// Two rows holding the same point: the first pair in row order, and how many rows repeat an
+/// earlier one.
+struct Duplicate_points {
+  std::size_t first = 0, second = 0, count = 0;
+};
+
+/// The exact duplicates among `points` (Point_2 or Point_3), if any; found by one sort.
+template <class Point>
+std::optional<Duplicate_points> find_duplicate_points(const std::vector<Point>& points) {
+  std::vector<std::size_t> order(points.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return points[a] < points[b] || (points[a] == points[b] && a < b);
+  });
+  Duplicate_points d;
+  d.second = points.size();
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (points[order[k]] == points[order[k - 1]]) {
+      ++d.count;
+      if (order[k] < d.second)
+        std::tie(d.first, d.second) = std::make_tuple(order[k - 1], order[k]);
+    }
+  return d.count == 0 ? std::nullopt : std::optional<Duplicate_points>(d);
+}
+
+/// Whatever an estimator reports, a gradient that is not finite is never `ok`: the column's
+/// gradients become zero and the status says so.
+template <class Vector>
+CGAL::Data_dependent_triangulation::Gradient_estimation_status
+finite_or_zero(CGAL::Data_dependent_triangulation::Gradient_estimation_status status,
+               std::vector<Vector>& gradients) {
+  for (const Vector& g : gradients)
+    for (int c = 0; c < Vector::Ambient_dimension::value; ++c)
+      if (!std::isfinite(g[c])) {
+        std::fill(gradients.begin(), gradients.end(), CGAL::NULL_VECTOR);
+        return CGAL::Data_dependent_triangulation::Gradient_estimation_status::non_finite_result;
+      }
+  return status;
+}
 
 /// Throws unless the n x per_row numbers are finite; `what` names them ("a value").
 void check_finite(const double* data, std::size_t n, std::size_t per_row, const char* what);

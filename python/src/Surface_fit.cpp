@@ -26,18 +26,10 @@ std::vector<Point_3> checked_points(const double* xyz, std::size_t n) {
   points.reserve(n);
   for (std::size_t i = 0; i < n; ++i)
     points.emplace_back(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return std::make_tuple(points[a].x(), points[a].y(), points[a].z(), a) <
-           std::make_tuple(points[b].x(), points[b].y(), points[b].z(), b);
-  });
-  for (std::size_t k = 1; k < n; ++k)
-    if (points[order[k]] == points[order[k - 1]])
-      throw Planar_fit_error("point " + std::to_string(std::max(order[k], order[k - 1])) +
-                             " is an exact duplicate of point " +
-                             std::to_string(std::min(order[k], order[k - 1])) +
-                             "; duplicates are never merged: remove or perturb one");
+  if (const std::optional<Duplicate_points> d = find_duplicate_points(points))
+    throw Planar_fit_error("point " + std::to_string(d->second) +
+                           " is an exact duplicate of point " + std::to_string(d->first) +
+                           "; duplicates are never merged: remove or perturb one");
   return points;
 }
 
@@ -75,17 +67,6 @@ Surface_mesh checked_mesh(const std::vector<Point_3>& points,
   Surface_mesh mesh;
   PMP::polygon_soup_to_polygon_mesh(points, triangles, mesh);
   return mesh;
-}
-
-/// A gradient that is not finite is never `ok`: the column's gradients become zero.
-DDT::Gradient_estimation_status finite_or_zero(DDT::Gradient_estimation_status status,
-                                               std::vector<Vector_3>& gradients) {
-  for (const Vector_3& g : gradients)
-    if (!(std::isfinite(g.x()) && std::isfinite(g.y()) && std::isfinite(g.z()))) {
-      std::fill(gradients.begin(), gradients.end(), CGAL::NULL_VECTOR);
-      return DDT::Gradient_estimation_status::non_finite_result;
-    }
-  return status;
 }
 
 void check_finite_result(double value, std::size_t query) {

@@ -143,7 +143,8 @@ py::object statistics(const Planar_fit& fit) {
   return std::move(total);
 }
 
-std::vector<std::string> gradient_status(const Planar_fit& fit) {
+/// The estimators' status per value column, by name (Planar_fit or Surface_fit).
+template <class Fit> std::vector<std::string> gradient_status(const Fit& fit) {
   std::vector<std::string> names;
   for (DDT::Gradient_estimation_status s : fit.gradient_status())
     names.push_back(DDT::status_name(s));
@@ -226,7 +227,7 @@ PYBIND11_MODULE(_ddt, m) {
       .def_property_readonly("vertex_gradients", &vertex_gradients)
       .def_property_readonly("energies", &Planar_fit::energies,
                              py::call_guard<py::gil_scoped_release>())
-      .def_property_readonly("gradient_status", &gradient_status)
+      .def_property_readonly("gradient_status", &gradient_status<Planar_fit>)
       .def_property_readonly("statistics", &statistics);
 
   py::class_<Surface_fit>(m, "SurfaceFit")
@@ -245,10 +246,5 @@ PYBIND11_MODULE(_ddt, m) {
                                std::copy(g.begin(), g.end(), out.mutable_data());
                                return out;
                              })
-      .def_property_readonly("gradient_status", [](const Surface_fit& fit) {
-        std::vector<std::string> names;
-        for (DDT::Gradient_estimation_status s : fit.gradient_status())
-          names.push_back(DDT::status_name(s));
-        return names;
-      });
+      .def_property_readonly("gradient_status", &gradient_status<Surface_fit>);
 }
