@@ -143,13 +143,36 @@ ddt_add_optional_subdirectory(DDT_BUILD_BENCHMARKS benchmark)
 ddt_add_optional_subdirectory(DDT_BUILD_FUZZERS fuzz)
 ddt_add_optional_subdirectory(DDT_BUILD_PYTHON python)
 
-# API documentation (`cmake --build build --target doc`).
-find_package(Doxygen QUIET)
+# User and reference manual (`cmake --build build --target doc`: build/doc/html/index.html; fails if
+# Doxygen warns). Formulas use Debian's MathJax 2 (libjs-mathjax), linked as html/mathjax so that
+# the pages work offline; without it, the MathJax 2 CDN. Graphviz's dot draws the class diagrams.
+find_package(Doxygen QUIET OPTIONAL_COMPONENTS dot)
 if(DOXYGEN_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/doc/Doxyfile.in)
+  find_path(DDT_MATHJAX_DIR MathJax.js PATHS /usr/share/javascript/mathjax /usr/share/mathjax
+    NO_DEFAULT_PATH DOC "MathJax 2 (libjs-mathjax) for the formulas of the manual")
+  set(_ddt_doc_html ${CMAKE_CURRENT_BINARY_DIR}/doc/html)
+  if(DDT_MATHJAX_DIR)
+    set(DDT_MATHJAX_RELPATH mathjax)
+    set(_ddt_link_mathjax COMMAND ${CMAKE_COMMAND} -E make_directory ${_ddt_doc_html}
+      COMMAND ${CMAKE_COMMAND} -E create_symlink ${DDT_MATHJAX_DIR} ${_ddt_doc_html}/mathjax)
+  else()
+    message(STATUS "MathJax not found (apt-get install libjs-mathjax): the manual's formulas "
+      "will load MathJax from its CDN")
+    set(DDT_MATHJAX_RELPATH https://cdn.jsdelivr.net/npm/mathjax@2)
+    set(_ddt_link_mathjax)
+  endif()
+  if(Doxygen_dot_FOUND)
+    set(DDT_DOXYGEN_HAVE_DOT YES)
+    get_filename_component(DDT_DOXYGEN_DOT_PATH ${DOXYGEN_DOT_EXECUTABLE} DIRECTORY)
+  else()
+    set(DDT_DOXYGEN_HAVE_DOT NO)
+    set(DDT_DOXYGEN_DOT_PATH "")
+  endif()
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/doc/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
   add_custom_target(doc
+    ${_ddt_link_mathjax}
     COMMAND Doxygen::doxygen ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    COMMENT "Generating API documentation with Doxygen"
+    COMMENT "Generating the user and reference manual with Doxygen (doc/html/index.html)"
     VERBATIM)
 endif()

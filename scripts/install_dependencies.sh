@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages needed to build, test and benchmark the package.
+# Installs the Debian packages needed to build, test and benchmark the package and to build its
+# manual (doxygen, graphviz; libjs-mathjax: MathJax 2 for the formulas, read offline).
 # Idempotent: if everything is already installed it returns immediately without touching apt.
 #   install_dependencies.sh          what the build, tests and benchmarks need
 #   install_dependencies.sh --fuzz   that, plus clang-14 and libFuzzer (scripts/run_fuzz.sh)
@@ -11,6 +12,7 @@ packages=(
   libgtest-dev libbenchmark-dev libtbb-dev
   python3-matplotlib python3-scipy python3-numpy
   python3-dev pybind11-dev python3-pytest
+  doxygen graphviz libjs-mathjax
 )
 if [[ "${1:-}" == "--fuzz" ]]; then
   packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)

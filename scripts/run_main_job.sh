@@ -76,6 +76,14 @@ fit franke_100_global_energy --input data/franke_100.csv --gradients global-ener
 optimize franke_100_global_energy_ddt --input data/franke_100.csv --gradients global-energy \
   --reestimate 5 --grid 101 --grid-out "$out/franke_100_global_energy_ddt_grid.csv" \
   --triangles-out "$out/franke_100_global_energy_ddt_triangles.txt"
+# ... and the Delaunay and the DDT splines' values and gradients at the stencil points of the
+# report's maps of where the DDT changes the energy density and the error. The DDT is optimized
+# again (deterministic: the same triangles, and the same planar element as the table's run).
+/usr/bin/python3 scripts/make_report.py --write-stencil-queries "$out/stencil_queries.csv"
+fit franke_100_stencil --input data/franke_100.csv --query "$out/stencil_queries.csv" \
+  --query-gradients --query-out "$out/franke_100_stencil.csv"
+optimize franke_100_ddt_stencil --input data/franke_100.csv --query "$out/stencil_queries.csv" \
+  --query-gradients --query-out "$out/franke_100_ddt_stencil.csv"
 
 # Point clouds to smooth surfaces (ddt reconstruct): a synthetic Wigley-type hull with its true
 # surface, and the vertices of three meshes of CGAL's data set (the meshes are the references).

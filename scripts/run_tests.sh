@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The project's test command (see README):
-#   scripts/run_tests.sh             Release build in build/, everything built, ctest run
+#   scripts/run_tests.sh             Release build in build/, everything built, the manual built
+#                                    (target doc, fails on any Doxygen warning), ctest run
 #   scripts/run_tests.sh --sanitize  ASan+UBSan build in build-asan/, tests and ddt; set
 #                                    DDT_SANITIZE_TEST_REGEX to restrict ctest (-R)
 set -euo pipefail
@@ -40,4 +41,9 @@ else
 fi
 
 cmake --build "$build" -j2
+if ((!sanitize)); then
+  # The user and reference manual (build/doc/html/index.html); Doxygen's warnings are errors
+  # (WARN_AS_ERROR = FAIL_ON_WARNINGS in doc/Doxyfile.in). About a second.
+  cmake --build "$build" --target doc
+fi
 ctest --test-dir "$build" "${ctest_args[@]}"
