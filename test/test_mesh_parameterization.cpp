@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "test_random.h"
+#include "test_working_directory.h"
 
 #include <Eigen/Dense>
 
@@ -275,6 +276,7 @@ TEST(Mesh_parameterization, planar_disk_has_no_angle_distortion) {
 
 // Every method on curved disks (saddle height field, hemisphere cap), both borders.
 TEST(Mesh_parameterization, every_method_on_curved_disks) {
+  const Private_working_directory cwd("every_method_on_curved_disks");
   for (auto lift : {&saddle, &cap})
     for (auto method : all_methods)
       for (auto border :
@@ -378,6 +380,7 @@ TEST(Mesh_parameterization, bad_input_gets_the_right_status) {
 }
 
 TEST(Mesh_parameterization, nefertiti_every_method) {
+  const Private_working_directory cwd("nefertiti_every_method");
   Mesh m;
   const std::string path = nefertiti_path();
   std::ifstream in(path);

@@ -6,6 +6,7 @@
 // border (a closed surface?)".
 #include "ddt_cli_fixture.h"
 #include "test_random.h"
+#include "test_working_directory.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -262,6 +263,7 @@ Mesh wavy_mesh(double extent) {
 // 1e-6, so rounding may change their last step). Measured on this mesh before the fix, at extent
 // 1e9: 4e-2 (authalic), 3e-3 (iterative authalic), 3e-2 (ARAP); ARAP at 1e3: 5e-3.
 TEST(Reconstruct_scale, mesh_parameterizations_do_not_depend_on_the_extent) {
+  const Private_working_directory cwd("mesh_parameterizations_do_not_depend_on_the_extent");
   typedef DDT::Mesh_parameterization_method Method;
   auto parameterize = [](double extent, Method method) {
     Mesh mesh = wavy_mesh(extent);

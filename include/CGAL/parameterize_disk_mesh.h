@@ -49,6 +49,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <mutex>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -199,6 +200,13 @@ namespace internal_np {} // namespace internal_np
 namespace parameters {} // namespace parameters
 
 namespace internal {
+
+/// Serialises CGAL 5.5's iterative authalic parameterizer, which writes last_solve.off into the
+/// current directory.
+inline std::mutex& iterative_authalic_debug_file_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
 
 template <class TriangleMesh, class UVMap, class VertexPointMap>
 Mesh_parameterization_distortion parameterization_distortion(const TriangleMesh& mesh, UVMap uv,
@@ -482,6 +490,12 @@ parameterize_disk_mesh_impl(TriangleMesh& mesh, UVMap uv_map, VertexPointMap vpm
   // remove the one it writes.
   const char* const debug_file = "last_solve.off";
   const bool writes_debug_file = method == Mesh_parameterization_method::iterative_authalic;
+  // One such run at a time in a process: two threads would meet each other's file. (Two
+  // processes in one directory still do: the second one fails with the message below.)
+  std::unique_lock<std::mutex> one_at_a_time(internal::iterative_authalic_debug_file_mutex(),
+                                             std::defer_lock);
+  if (writes_debug_file)
+    one_at_a_time.lock();
   if (writes_debug_file && std::ifstream(debug_file)) {
     result.status = Mesh_parameterization_status::solver_failed;
     result.message = std::string(to_string(result.status)) +
