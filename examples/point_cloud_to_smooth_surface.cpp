@@ -7,7 +7,9 @@
 // 4. CGAL's mean value mesh parameterization of the optimized triangulation (square border);
 // 5. a 33 x 33 quad remesh in the parameter domain, lifted to the triangulation;
 // 6. a cubic B-spline surface fitted to the samples with thin-plate smoothing.
-// Prints what each step measured and writes the sampled B-spline surface.
+// Prints what each step measured and writes the sampled B-spline surface. The stages are called
+// one by one here, to show each; reconstruct_surface_from_points() (CGAL/
+// reconstruct_surface_from_points.h) runs them all in one call, as `ddt reconstruct` does.
 //
 // Usage: point_cloud_to_smooth_surface [cloud.off|cloud.xyz [output.off]]
 //   cloud: default examples/data/nefertiti.off (its 299 vertices; the faces are not used)

@@ -699,6 +699,107 @@ TEST_F(DdtCli, QueryGradientsAreThoseOfTheReproducedQuadratic) {
       << surface.err;
 }
 
+// A .xyz or .txt point file may leave the header out: x y z is a height field (the same fit as
+// the CSV with the header x,y,z), x y z nx ny nz ignores the normals with a note, a query file
+// x y; other column counts and headerless .csv files are refused.
+TEST_F(DdtCli, HeaderlessPointFilesImplyTheirColumns) {
+  const Csv franke = read_csv(data("franke_100.csv"));
+  std::ostringstream xyz, csv, normals;
+  xyz << std::setprecision(17);
+  csv << std::setprecision(17) << "x,y,z\n";
+  normals << std::setprecision(17);
+  for (const auto& row : franke.rows) {
+    xyz << row[0] << ' ' << row[1] << '\t' << row[2] << '\n';
+    csv << row[0] << ',' << row[1] << ',' << row[2] << '\n';
+    normals << row[0] << ' ' << row[1] << ' ' << row[2] << " 0 0 1\n";
+  }
+  write_text(path("cloud.xyz"), xyz.str());
+  write_text(path("cloud.csv"), csv.str());
+  write_text(path("normals.txt"), normals.str());
+  write_text(path("q.xyz"), "0.5 0.5\n0.25 0.75\n");
+  const Ddt_result headerless = ddt({"fit", "--input", path("cloud.xyz"), "--query", path("q.xyz"),
+                                     "--query-out", path("q1.csv"), "--report", path("a.json")});
+  ASSERT_EQ(headerless.status, 0) << headerless.err;
+  const Ddt_result with_header = ddt({"fit", "--input", path("cloud.csv"), "--query", path("q.xyz"),
+                                      "--query-out", path("q2.csv"), "--report", path("b.json")});
+  ASSERT_EQ(with_header.status, 0) << with_header.err;
+  EXPECT_EQ(report(path("a.json")).get<std::string>("value_column"), "z");
+  EXPECT_EQ(report(path("a.json")).get<double>("energy"),
+            report(path("b.json")).get<double>("energy"));
+  EXPECT_EQ(read_csv(path("q1.csv")).rows, read_csv(path("q2.csv")).rows);
+  const Ddt_result six = ddt({"fit", "--input", path("normals.txt"), "--report", path("c.json")});
+  ASSERT_EQ(six.status, 0) << six.err;
+  EXPECT_NE(six.err.find("ignoring columns 'nx', 'ny', 'nz'"), std::string::npos) << six.err;
+  EXPECT_EQ(report(path("c.json")).get<double>("energy"),
+            report(path("b.json")).get<double>("energy"));
+  write_text(path("four.xyz"), "0 0 1 2\n1 0 1 2\n0 1 1 2\n");
+  const Ddt_result four = ddt({"fit", "--input", path("four.xyz")});
+  EXPECT_EQ(four.status, 2);
+  EXPECT_NE(four.err.find("four.xyz:1: 4 numbers on the first line"), std::string::npos)
+      << four.err;
+  write_text(path("numbers.csv"), "0 0 1\n1 0 1\n0 1 1\n");
+  const Ddt_result csv_numbers = ddt({"fit", "--input", path("numbers.csv")});
+  EXPECT_EQ(csv_numbers.status, 2);
+  EXPECT_NE(csv_numbers.err.find("missing header"), std::string::npos) << csv_numbers.err;
+}
+
+// --columns names the input's columns: it replaces a header with other names, or names those of
+// a file without one (any extension); the fit is that of the original file.
+TEST_F(DdtCli, ColumnsOptionNamesTheInputColumns) {
+  const Csv franke = read_csv(data("franke_100.csv"));
+  std::ostringstream renamed, bare;
+  renamed << std::setprecision(17) << "lon;lat;height;dx;dy\n";
+  bare << std::setprecision(17);
+  for (const auto& row : franke.rows) {
+    renamed << row[0] << ';' << row[1] << ';' << row[2] << ';' << row[3] << ';' << row[4] << '\n';
+    bare << row[0] << ',' << row[1] << ',' << row[2] << ',' << row[3] << ',' << row[4] << '\n';
+  }
+  write_text(path("renamed.csv"), renamed.str());
+  write_text(path("bare.dat"), bare.str());
+  const Ddt_result original =
+      ddt({"fit", "--input", data("franke_100.csv"), "--report", path("a.json")});
+  ASSERT_EQ(original.status, 0) << original.err;
+  for (const char* file : {"renamed.csv", "bare.dat"}) {
+    const Ddt_result run =
+        ddt({"fit", "--input", path(file), "--columns", "X,y,f,fx,fy", "--report", path("b.json")});
+    ASSERT_EQ(run.status, 0) << file << ": " << run.err;
+    EXPECT_EQ(report(path("b.json")).get<double>("energy"),
+              report(path("a.json")).get<double>("energy"))
+        << file;
+    EXPECT_EQ(report(path("b.json")).get<int>("vertices"), 100) << file;
+  }
+  const Ddt_result count = ddt({"fit", "--input", path("bare.dat"), "--columns", "x,y,f"});
+  EXPECT_EQ(count.status, 2);
+  EXPECT_NE(count.err.find("--columns names 3 columns, but line 1 has 5 fields"), std::string::npos)
+      << count.err;
+  const Ddt_result twice = ddt({"fit", "--input", path("bare.dat"), "--columns", "x,y,f,x,fy"});
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_NE(twice.err.find("appears twice in --columns"), std::string::npos) << twice.err;
+}
+
+// Given triangles take another code path (a mesh in z = 0 and the 3D element) than the Delaunay
+// triangulation (the planar element): given the Delaunay triangles back, both give the same
+// values and gradients at the queries, to round-off; off the triangles all three are nan.
+TEST_F(DdtCli, QueryGradientsOnGivenTrianglesEqualThoseOnTheDelaunayTriangulation) {
+  write_text(path("q.csv"), "x,y\n0.5,0.5\n0.21,0.33\n0.8,0.15\n5,5\n");
+  const Ddt_result delaunay =
+      ddt({"fit", "--input", data("franke_100.csv"), "--query", path("q.csv"), "--query-out",
+           path("d.csv"), "--query-gradients", "--triangles-out", path("t.txt")});
+  ASSERT_EQ(delaunay.status, 0) << delaunay.err;
+  const Ddt_result given =
+      ddt({"fit", "--input", data("franke_100.csv"), "--triangles", path("t.txt"), "--query",
+           path("q.csv"), "--query-out", path("g.csv"), "--query-gradients"});
+  ASSERT_EQ(given.status, 0) << given.err;
+  const Csv d = read_csv(path("d.csv")), g = read_csv(path("g.csv"));
+  ASSERT_EQ(g.header, (std::vector<std::string>{"x", "y", "s", "sx", "sy"}));
+  ASSERT_EQ(g.rows.size(), 4u);
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t c = 2; c < 5; ++c)
+      EXPECT_NEAR(g.rows[i][c], d.rows[i][c], 1e-9 * (1 + std::abs(d.rows[i][c]))) << i << c;
+  for (std::size_t c = 2; c < 5; ++c)
+    EXPECT_TRUE(std::isnan(g.rows[3][c]) && std::isnan(d.rows[3][c]));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Malformed input: exit status 2 and a message naming the file and the line.
 

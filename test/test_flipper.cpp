@@ -20,6 +20,7 @@
 #include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_3.h>
 #include <CGAL/Data_dependent_triangulation/optimize_with_reestimation.h>
 #include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Gmpq.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
@@ -897,6 +898,44 @@ TEST(Flipper_3, degenerate_and_duplicate_edge_swaps_are_rejected) {
   EXPECT_EQ(fan_stats.number_of_invalid_candidates, 1u);
   expect_valid_mesh(fan, 4, 2);
   EXPECT_TRUE(CGAL::halfedge(p1, apex, fan).second);
+}
+
+// The statistics of two rounds add up field by field; the certified decrease of the sum encloses
+// the exact sum of the rounds' decreases (outward rounding: 0.1 + 0.2 is not a double).
+TEST(Flipper_2, statistics_of_rounds_add_up) {
+  DDT::Flip_statistics first, second;
+  first.number_of_swaps = 3;
+  first.number_of_passes = 2;
+  first.number_of_evaluations = 40;
+  first.number_of_invalid_candidates = 1;
+  first.number_of_exact_evaluations = 5;
+  first.approximate_decrease = 0.1;
+  first.certified_decrease_lower = 0.1;
+  first.certified_decrease_upper = 0.1;
+  second.number_of_swaps = 4;
+  second.number_of_passes = 1;
+  second.number_of_evaluations = 7;
+  second.number_of_exact_evaluations = 2;
+  second.number_of_duplicate_points = 6;
+  second.approximate_decrease = 0.2;
+  second.certified_decrease_lower = 0.2;
+  second.certified_decrease_upper = 0.2;
+  second.stopped_early = true;
+  DDT::Flip_statistics sum = first;
+  sum += second;
+  EXPECT_EQ(sum.number_of_swaps, 7u);
+  EXPECT_EQ(sum.number_of_passes, 3u);
+  EXPECT_EQ(sum.number_of_evaluations, 47u);
+  EXPECT_EQ(sum.number_of_invalid_candidates, 1u);
+  EXPECT_EQ(sum.number_of_exact_evaluations, 7u);
+  EXPECT_EQ(sum.number_of_duplicate_points, 6u);
+  EXPECT_EQ(sum.approximate_decrease, 0.1 + 0.2);
+  EXPECT_TRUE(sum.stopped_early);
+  // 0.1 + 0.2 rounds up to 0.30000000000000004 in double: the exact sum lies strictly between
+  const CGAL::Gmpq exact = CGAL::Gmpq(0.1) + CGAL::Gmpq(0.2);
+  EXPECT_LT(CGAL::Gmpq(sum.certified_decrease_lower), exact);
+  EXPECT_GT(CGAL::Gmpq(sum.certified_decrease_upper), exact);
+  EXPECT_EQ(std::nextafter(sum.certified_decrease_lower, 1.0), sum.certified_decrease_upper);
 }
 
 } // namespace flipper_test

@@ -5,6 +5,7 @@
 // message naming the problem.
 #include "ddt_cli_fixture.h"
 #include "test_random.h"
+#include "test_working_directory.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -101,7 +102,8 @@ TEST_F(Reconstruct_cli, saddle_gives_a_disk_of_all_samples_and_a_close_smooth_su
                               path("surface.ply"), "--control-net-out", path("net.obj"), "--report",
                               path("report.json"), "--reference", path("truth.off")});
   ASSERT_EQ(run.status, 0) << run.err;
-  EXPECT_NE(run.err.find("meshless parameterization"), std::string::npos) << "progress display";
+  // progress only on a terminal (python/tests/test_ddt_program.py): a pipe gets the messages
+  EXPECT_EQ(run.err.find("[2] meshless parameterization"), std::string::npos) << run.err;
 
   Mesh mesh;
   ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path("mesh.off"), mesh));
@@ -166,6 +168,8 @@ TEST_F(Reconstruct_cli, clough_tocher_surface_interpolates_the_samples) {
 }
 
 TEST_F(Reconstruct_cli, every_mesh_parameterization_method_runs_and_reports_distortion) {
+  // the ddt processes inherit the directory
+  const Private_working_directory cwd("every_mesh_parameterization_method_runs");
   write_xyz("saddle.xyz", saddle(400, 9));
   for (const char* method :
        {"tutte", "mean-value", "conformal", "authalic", "iterative-authalic", "lscm", "arap"}) {
@@ -217,7 +221,8 @@ TEST_F(Reconstruct_cli, degenerate_triangles_refuse_the_clough_tocher_surface_wi
     args.insert(args.end(), option.begin(), option.end());
     const Ddt_result run = ddt(args);
     EXPECT_EQ(run.status, 2) << option[0] << ": " << run.err;
-    EXPECT_NE(run.err.find("triangles have collinear vertices"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("triangles are degenerate (collinear samples)"), std::string::npos)
+        << run.err;
   }
   EXPECT_EQ(ddt({"reconstruct", "--input", patch}).status, 0);
 }

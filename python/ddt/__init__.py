@@ -14,7 +14,12 @@ swaps, derivatives, Hessians and the thin-plate energy of the spline::
     f(0.5, 0.5), f.gradient([[0.5, 0.5]]), f.energy, f.statistics["swaps"]
 
 All work runs in C++ without the GIL (the planar interpolator's on all cores; queries on a
-surface one at a time); the caller's arrays are copied, never modified. Bad input raises ValueError with a message that names the problem and the rows.
+surface one at a time); the caller's arrays are copied, never modified. Bad input raises
+ValueError with a message that names the problem and the rows.
+
+``reconstruct(points)`` turns a point cloud sampled on a disk-like surface into a triangulation
+of the samples, a regular remesh and a smooth B-spline or Clough-Tocher surface, as the
+``ddt reconstruct`` program does.
 """
 
 import numpy as np
@@ -22,7 +27,7 @@ import numpy as np
 from . import _ddt
 
 __all__ = ["CloughTocher2DInterpolator", "SurfaceInterpolator", "data_dependent_triangulation",
-           "InputError"]
+           "reconstruct", "InputError"]
 
 __version__ = _ddt.__version__
 
@@ -328,3 +333,74 @@ class SurfaceInterpolator:
     def gradient_status(self):
         """The tangent-plane fits' status per value column; empty for given gradients."""
         return list(self._fit.gradient_status)
+
+
+def _count(name, value):
+    """A non-negative integer option; None means the library's default (0)."""
+    if value is None:
+        return 0
+    if isinstance(value, bool) or int(value) != value or value < 0:
+        raise ValueError(f"{name} must be a non-negative integer, got {value!r}")
+    return int(value)
+
+
+def reconstruct(points, *, neighbours=16, weights="shape-preserving", power=1.0, border="square",
+                flips="mean-curvature", parameterization="mean-value", remesh=None,
+                remesh_resolution=None, area_smoothing=0, surface="bspline-fit",
+                control_points=None, smoothing=None, relative_smoothing=None,
+                surface_samples=None):
+    """A smooth surface from a point cloud sampled on a disk-like surface (Hormann's pipeline).
+
+    The stages and the options are those of ``ddt reconstruct`` (see ``ddt reconstruct
+    --help``): (1) a meshless parameterization of the samples (Floater-Reimers; ``neighbours``,
+    ``weights``, ``power``, ``border``), (2) the Delaunay triangulation of the parameter points
+    lifted to the samples, (3) edge swaps lowering a discrete curvature or the Clough-Tocher
+    energy (``flips``: "mean-curvature", "gaussian-curvature", "absolute-curvature",
+    "total-curvature", "energy", "none"), (4) a mesh parameterization through CGAL
+    (``parameterization``: "mean-value", "tutte", "conformal", "authalic",
+    "iterative-authalic", "lscm", "arap"), (5) a regular remesh in the parameter domain
+    (``remesh``: "grid", "subdivision", "triangle"; ``remesh_resolution``,
+    ``area_smoothing``), (6) a smooth surface (``surface``: "bspline-fit", "bspline-interpolation",
+    "clough-tocher"; ``control_points``, ``smoothing`` or ``relative_smoothing``,
+    ``surface_samples``). None means the program's default.
+
+    Parameters
+    ----------
+    points : (n, 3) array-like
+        The samples: finite, pairwise distinct, of one surface with one border.
+
+    Returns
+    -------
+    dict
+        ``"triangles"`` (t, 3): the optimized triangulation of the samples (rows of ``points``);
+        ``"parameters"`` (n, 2): the mesh parameterization of each sample;
+        ``"remesh"`` and ``"surface"``: dicts of ``"vertices"`` (V, 3) and ``"faces"`` (F, 3) or
+        (F, 4) (the grid remesh has quads); ``"control_points"`` (nu, nv, 3) of the B-spline or
+        None; ``"report"``: the numbers of each stage, named as in the program's JSON report
+        (``rms_distance`` and ``max_distance`` of the samples to the sampled surface, ...).
+
+    Raises
+    ------
+    ValueError
+        Bad samples (NaN, duplicates, too few), unknown or incompatible options, or a stage that
+        fails (a closed surface or several surfaces: "meshless parameterization failed ...").
+    """
+    points = np.asarray(points, dtype=np.float64)
+    if points.ndim != 2 or points.shape[1] != 3:
+        raise ValueError(f"points must have shape (n, 3), got {points.shape}")
+    settings = _ddt.ReconstructionSettings()
+    settings.neighbours = _count("neighbours", neighbours)
+    settings.weights = str(weights)
+    settings.power = float(power)
+    settings.border = str(border)
+    settings.flips = str(flips)
+    settings.parameterization = str(parameterization)
+    settings.remesh = "" if remesh is None else str(remesh)
+    settings.remesh_resolution = _count("remesh_resolution", remesh_resolution)
+    settings.area_smoothing = _count("area_smoothing", area_smoothing)
+    settings.surface = str(surface)
+    settings.control_points = _count("control_points", control_points)
+    settings.smoothing = None if smoothing is None else float(smoothing)
+    settings.relative_smoothing = None if relative_smoothing is None else float(relative_smoothing)
+    settings.surface_samples = _count("surface_samples", surface_samples)
+    return _ddt.reconstruct(np.ascontiguousarray(points), settings)

@@ -4,7 +4,7 @@
 #include "Surface_fit.h"
 
 #include <CGAL/Data_dependent_triangulation/estimate_gradients_tangent_plane.h>
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Data_dependent_triangulation/vertex_tangent_projectors.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <algorithm>
@@ -17,21 +17,6 @@ namespace ddt_python {
 namespace {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
-
-std::vector<Point_3> checked_points(const double* xyz, std::size_t n) {
-  if (n < 3)
-    throw Planar_fit_error("at least 3 points are needed for a triangle, got " + std::to_string(n));
-  check_finite(xyz, n, 3, "a coordinate");
-  std::vector<Point_3> points;
-  points.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
-    points.emplace_back(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-  if (const std::optional<Duplicate_points> d = find_duplicate_points(points))
-    throw Planar_fit_error("point " + std::to_string(d->second) +
-                           " is an exact duplicate of point " + std::to_string(d->first) +
-                           "; duplicates are never merged: remove or perturb one");
-  return points;
-}
 
 /// Vertex i is point i; the triangles must make a manifold, consistently oriented mesh of proper
 /// triangles that uses every point.
@@ -77,20 +62,30 @@ void check_finite_result(double value, std::size_t query) {
 
 } // namespace
 
+std::vector<Point_3> make_surface_points(const double* xyz, std::size_t n) {
+  if (n < 3)
+    throw Planar_fit_error("at least 3 points are needed for a triangle, got " + std::to_string(n));
+  check_finite(xyz, n, 3, "a coordinate");
+  std::vector<Point_3> points;
+  points.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    points.emplace_back(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+  if (const std::optional<Duplicate_points> d = find_duplicate_points(points))
+    throw Planar_fit_error("point " + std::to_string(d->second) +
+                           " is an exact duplicate of point " + std::to_string(d->first) +
+                           "; duplicates are never merged: remove or perturb one");
+  return points;
+}
+
 Surface_fit::Surface_fit(const double* xyz, std::size_t n,
                          const std::vector<std::array<std::size_t, 3>>& triangles,
                          const double* values, std::size_t m, const double* gradients)
-    : mesh_(checked_mesh(checked_points(xyz, n), triangles)) {
+    : mesh_(checked_mesh(make_surface_points(xyz, n), triangles)) {
   if (m == 0) { // the surface itself: coordinates as data, vertex-normal projectors as gradients
-    std::vector<Vector_3> normals(n);
-    PMP::compute_vertex_normals(
-        mesh_, boost::make_iterator_property_map(normals.begin(), get(CGAL::vertex_index, mesh_)));
+    projectors_ = CGAL::Data_dependent_triangulation::vertex_tangent_projectors<Vector_3>(mesh_);
     for (Vertex v : mesh_.vertices()) {
       const Point_3& p = mesh_.point(v);
-      const Vector_3& u = normals[std::size_t(v)];
       coordinates_.push_back({{p.x(), p.y(), p.z()}});
-      projectors_.push_back({{Vector_3(1, 0, 0) - u.x() * u, Vector_3(0, 1, 0) - u.y() * u,
-                              Vector_3(0, 0, 1) - u.z() * u}});
     }
     surface_ = std::make_unique<Surface_interpolant>(mesh_, Row_map<Coordinates>{&coordinates_},
                                                      Row_map<Projector>{&projectors_});

@@ -30,6 +30,10 @@ typedef K::Point_3 Point_3;
 typedef K::Vector_3 Vector_3;
 typedef CGAL::Surface_mesh<Point_3> Surface_mesh;
 
+/// Copies and checks row-major n x 3 coordinates: at least 3 points, finite, pairwise distinct
+/// (the message names both rows of a duplicate).
+std::vector<Point_3> make_surface_points(const double* xyz, std::size_t n);
+
 class Surface_fit {
 public:
   typedef Surface_mesh::Vertex_index Vertex;

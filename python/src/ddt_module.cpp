@@ -6,6 +6,7 @@
 // is already float64 or int64 and C-contiguous. The GIL is released for all the work; the caller's
 // arrays are read (copied into the fit, or as queries), never written.
 #include "Planar_fit.h"
+#include "Reconstruction.h"
 #include "Surface_fit.h"
 
 #include <pybind11/numpy.h>
@@ -18,6 +19,8 @@ namespace py = pybind11;
 namespace DDT = CGAL::Data_dependent_triangulation;
 using ddt_python::Fit_settings;
 using ddt_python::Planar_fit;
+using ddt_python::Reconstruction;
+using ddt_python::Reconstruction_settings;
 using ddt_python::Surface_fit;
 
 namespace {
@@ -127,12 +130,7 @@ py::object statistics(const Planar_fit& fit) {
     r["energy_before"] = round.energy_before;
     r["energy_after"] = round.energy_after;
     rounds.append(r);
-    sum.number_of_swaps += round.statistics.number_of_swaps;
-    sum.number_of_passes += round.statistics.number_of_passes;
-    sum.number_of_evaluations += round.statistics.number_of_evaluations;
-    sum.number_of_exact_evaluations += round.statistics.number_of_exact_evaluations;
-    sum.number_of_invalid_candidates += round.statistics.number_of_invalid_candidates;
-    sum.stopped_early = sum.stopped_early || round.statistics.stopped_early;
+    sum += round.statistics;
   }
   total = flip_statistics(sum);
   total["criterion"] = fit.settings().criterion;
@@ -201,6 +199,140 @@ py::tuple sample_surface(const Surface_fit& fit, std::size_t subdivisions) {
   return py::make_tuple(p, t, v);
 }
 
+/// A mesh of the reconstruction as {"vertices": (V, 3), "faces": (F, d)}: d = 3, or 4 for a quad
+/// remesh.
+py::dict mesh_arrays(const Reconstruction::Mesh& mesh) {
+  py::array_t<double> vertices({std::size_t(mesh.number_of_vertices()), std::size_t(3)});
+  auto v = vertices.mutable_unchecked<2>();
+  for (auto vertex : mesh.vertices())
+    for (int c = 0; c < 3; ++c)
+      v(std::size_t(vertex), c) = mesh.point(vertex)[c];
+  const std::size_t degree = mesh.is_empty() ? 3 : mesh.degree(*mesh.faces().begin());
+  py::array_t<std::int64_t> faces({std::size_t(mesh.number_of_faces()), degree});
+  auto f = faces.mutable_unchecked<2>();
+  std::size_t row = 0;
+  for (auto face : mesh.faces()) {
+    std::size_t k = 0;
+    for (auto vertex : CGAL::vertices_around_face(mesh.halfedge(face), mesh)) {
+      if (k == degree)
+        throw std::logic_error("a reconstructed mesh mixes face degrees");
+      f(row, k++) = std::int64_t(std::size_t(vertex));
+    }
+    ++row;
+  }
+  py::dict d;
+  d["vertices"] = vertices;
+  d["faces"] = faces;
+  return d;
+}
+
+// The numbers of each stage, named as in the report of `ddt reconstruct`.
+
+py::dict triangulation_report(const Reconstruction& r,
+                              const DDT::Surface_reconstruction_options& o) {
+  py::dict swaps = flip_statistics(r.swaps), triangulation;
+  swaps["criterion"] = DDT::choice_name(o.swaps);
+  swaps["cost_before"] = r.cost_before_swaps;
+  swaps["cost_after"] = r.cost_after_swaps;
+  swaps["border_chords_left"] = r.border_chords_left;
+  swaps["min_angle_deg_before"] = r.min_angle_before_swaps;
+  swaps["min_angle_deg_after"] = r.min_angle_after_swaps;
+  triangulation["vertices"] = r.triangulation.number_of_vertices();
+  triangulation["triangles"] = r.triangulation.number_of_faces();
+  triangulation["border_vertices"] = r.border_vertices;
+  triangulation["edge_swaps"] = swaps;
+  return triangulation;
+}
+
+py::dict parameterization_report(const Reconstruction& r,
+                                 const DDT::Surface_reconstruction_options& o) {
+  const auto& distortion = r.parameterization.distortion;
+  py::dict parameterization;
+  parameterization["method"] = DDT::choice_name(o.parameterization);
+  parameterization["mean_angle_distortion_deg"] = distortion.mean_angle_distortion_deg;
+  parameterization["max_angle_distortion_deg"] = distortion.max_angle_distortion_deg;
+  parameterization["mean_area_distortion"] = distortion.mean_area_distortion;
+  parameterization["max_area_distortion"] = distortion.max_area_distortion;
+  parameterization["l2_stretch"] = distortion.l2_stretch;
+  parameterization["flipped_triangles"] = distortion.flipped_triangles;
+  return parameterization;
+}
+
+py::dict surface_report(const Reconstruction& r, const DDT::Surface_reconstruction_options& o) {
+  py::dict surface;
+  surface["kind"] = DDT::choice_name(o.surface);
+  surface["thin_plate_energy"] = r.surface_energy;
+  surface[r.bspline ? "samples_per_side" : "subdivisions"] = r.surface_samples;
+  if (r.bspline) {
+    surface["control_points_u"] = r.bspline->number_of_control_points_u();
+    surface["control_points_v"] = r.bspline->number_of_control_points_v();
+  }
+  if (o.surface == DDT::Reconstructed_surface::bspline_fit) {
+    surface["relative_smoothing"] = r.relative_smoothing;
+    surface["smoothing_weight"] = r.smoothing_weight;
+    surface["rms_residual"] = r.rms_residual;
+    surface["max_residual"] = r.max_residual;
+  }
+  return surface;
+}
+
+py::dict reconstruction_report(const Reconstruction& r,
+                               const DDT::Surface_reconstruction_options& o) {
+  py::dict meshless, remesh, report;
+  meshless["boundary_points"] = r.meshless.boundary.size();
+  meshless["local_triangles"] = r.meshless.number_of_local_triangles;
+  meshless["flipped_local_triangles"] = r.meshless.number_of_flipped_local_triangles;
+  remesh["pattern"] = DDT::choice_name(r.remesh_pattern);
+  remesh["resolution"] = r.remesh_resolution;
+  remesh["degenerate_uv_triangles"] = r.remesh_result.degenerate_triangles;
+  remesh["area_ratio_before"] = r.remesh_result.area_ratio_before;
+  remesh["area_ratio_after"] = r.remesh_result.area_ratio_after;
+  report["meshless_parameterization"] = meshless;
+  report["triangulation"] = triangulation_report(r, o);
+  report["mesh_parameterization"] = parameterization_report(r, o);
+  report["remesh"] = remesh;
+  report["surface"] = surface_report(r, o);
+  report["rms_distance"] = r.sample_distances.rms;
+  report["max_distance"] = r.sample_distances.max;
+  return report;
+}
+
+/// ddt.reconstruct: points (n, 3); the result as a dict of arrays and the report.
+py::dict reconstruct(const Doubles& points, const Reconstruction_settings& settings) {
+  const DDT::Surface_reconstruction_options options = ddt_python::reconstruction_options(settings);
+  const std::size_t n = std::size_t(points.shape(0));
+  const double* xyz = points.data();
+  std::optional<Reconstruction> r;
+  {
+    py::gil_scoped_release release;
+    r.emplace(ddt_python::reconstruct(xyz, n, options));
+  }
+  py::dict out;
+  out["triangles"] = mesh_arrays(r->triangulation)["faces"];
+  py::array_t<double> parameters({n, std::size_t(2)});
+  for (std::size_t i = 0; i < n; ++i) {
+    parameters.mutable_at(i, 0) = r->parameters[i].x();
+    parameters.mutable_at(i, 1) = r->parameters[i].y();
+  }
+  out["parameters"] = parameters;
+  out["remesh"] = mesh_arrays(r->remesh);
+  out["surface"] = mesh_arrays(r->surface);
+  if (r->bspline) {
+    const std::size_t nu = r->bspline->number_of_control_points_u(),
+                      nv = r->bspline->number_of_control_points_v();
+    py::array_t<double> net({nu, nv, std::size_t(3)});
+    for (std::size_t i = 0; i < nu; ++i)
+      for (std::size_t j = 0; j < nv; ++j)
+        for (int c = 0; c < 3; ++c)
+          net.mutable_at(i, j, c) = r->bspline->control_point(i, j)[c];
+    out["control_points"] = net;
+  } else {
+    out["control_points"] = py::none();
+  }
+  out["report"] = reconstruction_report(*r, options);
+  return out;
+}
+
 } // namespace
 
 PYBIND11_MODULE(_ddt, m) {
@@ -229,6 +361,24 @@ PYBIND11_MODULE(_ddt, m) {
                              py::call_guard<py::gil_scoped_release>())
       .def_property_readonly("gradient_status", &gradient_status<Planar_fit>)
       .def_property_readonly("statistics", &statistics);
+
+  py::class_<Reconstruction_settings>(m, "ReconstructionSettings")
+      .def(py::init<>())
+      .def_readwrite("neighbours", &Reconstruction_settings::neighbours)
+      .def_readwrite("weights", &Reconstruction_settings::weights)
+      .def_readwrite("power", &Reconstruction_settings::power)
+      .def_readwrite("border", &Reconstruction_settings::border)
+      .def_readwrite("flips", &Reconstruction_settings::flips)
+      .def_readwrite("parameterization", &Reconstruction_settings::parameterization)
+      .def_readwrite("remesh", &Reconstruction_settings::remesh)
+      .def_readwrite("remesh_resolution", &Reconstruction_settings::remesh_resolution)
+      .def_readwrite("area_smoothing", &Reconstruction_settings::area_smoothing)
+      .def_readwrite("surface", &Reconstruction_settings::surface)
+      .def_readwrite("control_points", &Reconstruction_settings::control_points)
+      .def_readwrite("smoothing", &Reconstruction_settings::smoothing)
+      .def_readwrite("relative_smoothing", &Reconstruction_settings::relative_smoothing)
+      .def_readwrite("surface_samples", &Reconstruction_settings::surface_samples);
+  m.def("reconstruct", &reconstruct, py::arg("points"), py::arg("settings"));
 
   py::class_<Surface_fit>(m, "SurfaceFit")
       .def(py::init(&make_surface_fit), py::arg("points"), py::arg("triangles"), py::arg("values"),

@@ -72,3 +72,19 @@ def test_an_error_starts_its_own_line_after_a_stage(tmp_path):
     status, text = run_on_a_terminal(["fit", "--input", str(path)])
     assert status == 2
     assert "\nerror: " in "\n" + text and " ... failed\n" in text, text
+
+
+def test_reconstruct_shows_every_stage_and_keeps_notes_on_their_own_lines(tmp_path):
+    scan = os.path.join(os.path.dirname(__file__), "..", "..", "data", "nefertiti.off")
+    status, text = run_on_a_terminal(["reconstruct", "--input", scan, "--report",
+                                      str(tmp_path / "r.json")])
+    assert status == 0, text
+    lines = text.splitlines()
+    stages = [line.split(" ... ")[0] for line in lines if line.startswith("[")]
+    assert stages == ["[1] read", "[2] meshless parameterization", "[3] triangulation",
+                      "[4] edge swaps", "[5] mesh parameterization", "[6] remeshing",
+                      "[7] smooth surface", "[8] distances"], text
+    assert all(line.endswith(" s") for line in lines if line.startswith("[")), text
+    assert any(line.startswith("note: ") and "faces not used" in line for line in lines), text
+    quiet, text = run_on_a_terminal(["reconstruct", "--quiet", "--input", scan])
+    assert quiet == 0 and text == "", text

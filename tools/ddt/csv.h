@@ -138,32 +138,44 @@ private:
   std::size_t line_number_ = 0;
 };
 
+/// The columns of a point file without a header (.xyz, .txt): x y, x y z, or x y z nx ny nz by
+/// the number of fields on its first line; empty for other counts.
+inline std::vector<std::string> implied_point_columns(std::size_t fields) {
+  switch (fields) {
+  case 2:
+    return {"x", "y"};
+  case 3:
+    return {"x", "y", "z"};
+  case 6:
+    return {"x", "y", "z", "nx", "ny", "nz"};
+  default:
+    return {};
+  }
+}
+
 /// A delimited file of numbers under a header line naming the columns: comma, semicolon, tab or
-/// blank separated (detected from the header); names compare without case. Read in two steps, so
-/// that the caller can check the header (and choose a mode from it) before any row is parsed.
+/// blank separated (detected from the header); names compare without case. A .xyz or .txt file
+/// may leave the header out: its columns are then those of `implied_point_columns()`. Read in
+/// two steps, so that the caller can check the header (and choose a mode from it) before any row
+/// is parsed.
 class Csv_reader {
 public:
-  explicit Csv_reader(const std::string& path) : lines_(path) {
+  /// `names` (the program's --columns), if not empty, name the columns instead of the file: its
+  /// first line is then skipped if it is a header, read as data if it holds numbers.
+  explicit Csv_reader(const std::string& path, const std::vector<std::string>& names = {})
+      : lines_(path) {
     std::string line;
     if (!lines_.next(line))
       throw Input_error(path, 0, "empty file: expected a header line naming the columns");
     header_line_ = lines_.line_number();
     separator_ = detect_separator(line);
     columns_ = split_fields(lower_case(line), separator_);
-    std::set<std::string> seen;
-    for (const std::string& name : columns_) {
-      double number;
-      // anything number-like (also nan, 1e-400) means the header line is missing
-      if (parse_decimal(name, number) != Number_status::malformed)
-        throw Input_error(path, header_line_,
-                          "missing header: the first line " + quote_input(line) +
-                              " holds numbers; expected column names such as x,y,f");
-      if (name.empty())
-        throw Input_error(path, header_line_, "empty column name in the header");
-      if (!seen.insert(name).second)
-        throw Input_error(path, header_line_,
-                          "column " + quote_input(name) + " appears twice in the header");
-    }
+    if (!names.empty())
+      name_columns(path, line, names);
+    else if (holds_numbers(columns_))
+      imply_columns(path, line);
+    else
+      check_names(path, "in the header");
   }
 
   const std::string& path() const { return lines_.path(); }
@@ -193,15 +205,18 @@ public:
     if (more > 0)
       unused.push_back("and " + std::to_string(more) + " more");
     if (!unused.empty())
-      std::cerr << "note: " << path() << ':' << header_line_ << ": ignoring "
-                << (unused.size() == 1 ? "column " : "columns ") << join(unused, ", ")
-                << " (reading " << expected << ")\n";
+      std::cerr << "note: " << path()
+                << (header_line_ ? ":" + std::to_string(header_line_) : std::string())
+                << ": ignoring " << (unused.size() == 1 ? "column " : "columns ")
+                << join(unused, ", ") << " (reading " << expected << ")\n";
   }
 
   /// Reads one data row into `values` (one finite number per column); false at the end.
   bool next_row(std::vector<double>& values) {
     std::string line;
-    if (!lines_.next(line))
+    if (!first_row_.empty())
+      line.swap(first_row_);
+    else if (!lines_.next(line))
       return false;
     const std::vector<std::string> fields = split_fields(line, separator_);
     if (fields.size() != columns_.size())
@@ -222,10 +237,75 @@ public:
   std::size_t line_number() const { return lines_.line_number(); }
 
 private:
+  // anything number-like (also nan, 1e-400) means the header line is missing
+  static bool holds_numbers(const std::vector<std::string>& fields) {
+    double number;
+    for (const std::string& field : fields)
+      if (parse_decimal(field, number) != Number_status::malformed)
+        return true;
+    return false;
+  }
+
+  void check_names(const std::string& path, const std::string& where) const {
+    std::set<std::string> seen;
+    for (const std::string& name : columns_) {
+      if (name.empty())
+        throw Input_error(path, header_line_, "empty column name " + where);
+      if (!seen.insert(name).second)
+        throw Input_error(path, header_line_,
+                          "column " + quote_input(name) + " appears twice " + where);
+    }
+  }
+
+  /// The columns named by the caller; the first line is data if it holds numbers.
+  void name_columns(const std::string& path, const std::string& line,
+                    const std::vector<std::string>& names) {
+    if (separator_ == '\t')
+      separator_ = ' ';
+    const std::size_t fields = split_fields(line, separator_).size();
+    if (names.size() != fields)
+      throw Input_error(path, header_line_,
+                        "--columns names " + std::to_string(names.size()) + " columns, but line " +
+                            std::to_string(header_line_) + " has " + std::to_string(fields) +
+                            " fields");
+    if (holds_numbers(columns_)) {
+      first_row_ = line;
+      header_line_ = 0;
+    }
+    columns_.clear();
+    for (const std::string& name : names)
+      columns_.push_back(lower_case(name));
+    check_names(path, "in --columns");
+  }
+
+  /// A first line of numbers: the columns of a headerless point file, or an error.
+  void imply_columns(const std::string& path, const std::string& line) {
+    const std::string extension = lowercase_extension(path);
+    if (extension != "xyz" && extension != "txt")
+      throw Input_error(path, header_line_,
+                        "missing header: the first line " + quote_input(line) +
+                            " holds numbers; expected column names such as x,y,f (only .xyz "
+                            "and .txt point files may leave the header out)");
+    // blanks and tabs mix freely in point files: a tab separates as a blank does
+    if (separator_ == '\t')
+      separator_ = ' ';
+    const std::size_t fields = split_fields(line, separator_).size();
+    columns_ = implied_point_columns(fields);
+    if (columns_.empty())
+      throw Input_error(path, header_line_,
+                        std::to_string(fields) +
+                            " numbers on the first line of a point file "
+                            "without a header: expected x y, x y z or x y z nx ny nz (or a header "
+                            "line naming the columns)");
+    first_row_ = line;
+    header_line_ = 0;
+  }
+
   Line_reader lines_;
-  std::size_t header_line_ = 0;
+  std::size_t header_line_ = 0; // 0: the columns are implied (no header line)
   char separator_ = ',';
   std::vector<std::string> columns_;
+  std::string first_row_; // the first data row of a headerless file, read with the "header"
 };
 
 /// Where the rows of a data file came from, for messages about a row ("row 3 (data.csv:5)").

@@ -15,7 +15,7 @@
 
 #include <CGAL/Clough_tocher_interpolant_2.h>
 #include <CGAL/Clough_tocher_interpolant_3.h>
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Data_dependent_triangulation/vertex_tangent_projectors.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/estimate_vertex_gradients.h>
 
@@ -126,8 +126,9 @@ const Criterion all_criteria[] = {Criterion::energy,
 const char* const input_text =
     "Input (--input FILE.csv): a header naming the columns (any order, any case), then one site\n"
     "a line, separated by commas, semicolons, tabs or blanks (as the header is); blank lines and\n"
-    "lines starting with '#' are skipped; other columns are ignored with a note. The columns\n"
-    "choose the mode:\n"
+    "lines starting with '#' are skipped; other columns are ignored with a note. A .xyz or .txt\n"
+    "point file may leave the header out: its columns are then x y z (or x y z nx ny nz). The\n"
+    "columns choose the mode:\n"
     "  x,y,f,fx,fy         planar data: values f and gradients (fx, fy) at sites (x, y)\n"
     "  x,y,z               without --triangles: a height field, z is the value (as f)\n"
     "  x,y,z,f,fx,fy,fz    data on a surface in R^3 (needs --triangles): values of f(x, y, z) and\n"
@@ -140,7 +141,8 @@ const char* const input_text =
     "                      is row c of the tangent-plane projector I - n n^T, n the unit vertex\n"
     "                      normal (CGAL::Polygon_mesh_processing::compute_vertex_normals); the\n"
     "                      energy is the sum of the three coordinates' energies.\n"
-    "  --value-column NAME reads the values from column NAME instead of f (or z).\n"
+    "  --value-column NAME reads the values from column NAME instead of f (or z); --columns\n"
+    "  x,y,f (say) names the columns when the file has no header or other names.\n"
     "  Without fx,fy(,fz) the gradients are estimated: by default global-curvature (planar data;\n"
     "  local with --triangles) or tangent-plane (data on a surface); see --gradients. Exact\n"
     "  duplicate sites are an error (never merged).\n"
@@ -157,6 +159,8 @@ const char* const options_text =
     "                          give --report FILE)\n"
     "  --value-column NAME     the column of the values (default f; z for x,y,z data without\n"
     "                          --triangles)\n"
+    "  --columns A,B,...       the names of the input's columns, in order: replaces its header\n"
+    "                          line, or names the columns of a file without one\n"
     "  --triangles FILE        use this triangulation instead of Delaunay: one triangle a line,\n"
     "                          three 0-based row indices of the input (commas or spaces); it\n"
     "                          must be a manifold, consistently oriented mesh of non-degenerate\n"
@@ -390,7 +394,7 @@ Fit_options parse_fit_options(const std::string& command, const std::vector<std:
                                       "--mesh-out",      "--subdivisions", "--triangles-out",
                                       "--criterion",     "--aggregation",  "--flip-order",
                                       "--max-swaps",     "--reestimate",   "--maximum-normal-angle",
-                                      "--value-column"};
+                                      "--value-column",  "--columns"};
   if (command == "fit")
     with_value.insert("--triangulation");
   const Options options(program, args, with_value,
@@ -402,6 +406,12 @@ Fit_options parse_fit_options(const std::string& command, const std::vector<std:
   o.input = options.get("--input");
   o.triangles = options.get("--triangles");
   o.value_column = options.get("--value-column");
+  if (options.has("--columns")) {
+    o.columns = split(options.get("--columns"), ',');
+    if (o.columns.size() < 2)
+      throw Input_error("--columns needs the input's column names separated by commas, e.g. "
+                        "--columns x,y,f");
+  }
   o.report = options.get("--report");
   o.mesh_out = options.get("--mesh-out");
   o.triangles_out = options.get("--triangles-out");
@@ -576,7 +586,7 @@ void check_gradient_options(const Fit_options& o, const Sites& sites,
 } // namespace
 
 Sites read_sites(Fit_options& o) {
-  Csv_reader csv(o.input);
+  Csv_reader csv(o.input, o.columns);
   auto fail = [&](const std::string& message) {
     throw Input_error(o.input, csv.header_line(), message);
   };
@@ -1223,15 +1233,7 @@ std::vector<Triangle> triangles_of(const Mesh& mesh) {
 }
 
 void vertex_normal_projectors(const Mesh& mesh, std::vector<std::array<Vector_3, 3>>& projectors) {
-  std::vector<Vector_3> normals(mesh.number_of_vertices());
-  CGAL::Polygon_mesh_processing::compute_vertex_normals(
-      mesh, boost::make_iterator_property_map(normals.begin(), get(CGAL::vertex_index, mesh)));
-  projectors.resize(normals.size());
-  for (std::size_t i = 0; i < normals.size(); ++i) {
-    const Vector_3& n = normals[i];
-    projectors[i] = {{Vector_3(1, 0, 0) - n.x() * n, Vector_3(0, 1, 0) - n.y() * n,
-                      Vector_3(0, 0, 1) - n.z() * n}};
-  }
+  projectors = DDT::vertex_tangent_projectors<Vector_3>(mesh);
 }
 
 DDT::Gradient_estimation_status tangent_plane_gradients(const Mesh& mesh, const Sites& sites,
@@ -1281,6 +1283,45 @@ namespace {
 void store(double value, double* s) { *s = value; }
 void store(const std::array<double, 3>& value, double* s) {
   std::copy(value.begin(), value.end(), s);
+}
+
+/// (s, sx, sy) in input units at the input point `q`, from a jet in scaled units; a gradient
+/// that is not finite is an error.
+void store_planar_jet(const Sites& sites, double value, double gx, double gy, const Point_3& q,
+                      double* out) {
+  // f_input(x) = 2^v f(2^-c x): gradients scale by 2^(v - c), exactly
+  const int exponent = sites.scaling.value_exponent - sites.scaling.coordinate_exponent;
+  out[0] = input_value(sites, value, q);
+  out[1] = std::ldexp(gx, exponent);
+  out[2] = std::ldexp(gy, exponent);
+  if (!std::isfinite(out[1]) || !std::isfinite(out[2]))
+    throw Input_error(sites.origin.path, 0,
+                      "the spline's gradient at " + format_point(q, sites.mode) +
+                          " is not a finite double");
+}
+
+/// Planar data on given triangles (a mesh in z = 0): the values and gradients (s, sx, sy) at
+/// the queries, from the jets of the spline on each query's triangle.
+template <class Interpolant>
+void offer_planar_jets(const Fit_options& o, const Sites& sites, const Interpolant& interpolant,
+                       Fitted& fitted) {
+  fitted.jet_columns = {"s", "sx", "sy"};
+  fitted.evaluate_jets = [&o, &sites, &interpolant](const std::vector<Point_3>& queries, double* s,
+                                                    std::vector<Query_outcome>& outcomes) {
+    for (std::size_t i = 0; i < queries.size(); ++i) {
+      const std::optional<Point_3> scaled = scaled_query(sites, queries[i]);
+      if (!scaled)
+        throw Input_error(o.query, 0,
+                          "query " + format_point(queries[i], sites.mode) +
+                              " is too far from the sites for double precision");
+      const typename Interpolant::Location location = interpolant.locate(*scaled);
+      outcomes[i].inside = location.squared_distance == 0; // off the triangles: outside
+      if (!outcomes[i].inside)
+        continue;
+      const typename Interpolant::Jet jet = interpolant.jet(location.face, location.point);
+      store_planar_jet(sites, jet.value, jet.gradient.x(), jet.gradient.y(), queries[i], s + 3 * i);
+    }
+  };
 }
 
 /// The spline on a mesh whose vertex i is row i; Value is double (scalar data) or the three
@@ -1337,6 +1378,9 @@ void fit_mesh(const Fit_options& o, const Sites& sites, const Mesh& mesh,
     for (std::size_t i = 0; i < queries.size(); ++i)
       evaluate_one(queries[i], s + i * m, outcomes[i]);
   };
+  if constexpr (std::is_same<Value, double>::value)
+    if (sites.mode == Mode::planar)
+      offer_planar_jets(o, sites, interpolant, fitted);
   fitted.sample = [&](Mesh& out, std::size_t k) {
     interpolant.sample(out, k);
     if (sites.mode != Mode::planar) {
@@ -1448,21 +1492,12 @@ void fit_planar(const Fit_options& o, const Sites& sites, const Planar_triangula
     std::vector<std::optional<Planar_interpolant::Jet>> jets;
     jets.reserve(scaled.size());
     interpolant.jets<CGAL::Parallel_if_available_tag>(scaled, std::back_inserter(jets));
-    // f_input(x) = 2^v f(2^-c x): gradients scale by 2^(v - c), exactly
-    const int exponent = sites.scaling.value_exponent - sites.scaling.coordinate_exponent;
     for (std::size_t k = 0; k < rows.size(); ++k) {
       Query_outcome& outcome = outcomes[rows[k]];
       outcome.inside = bool(jets[k]);
-      if (!jets[k])
-        continue;
-      double* out = s + 3 * rows[k];
-      out[0] = input_value(sites, jets[k]->value, queries[rows[k]]);
-      out[1] = std::ldexp(jets[k]->gradient.x(), exponent);
-      out[2] = std::ldexp(jets[k]->gradient.y(), exponent);
-      if (!std::isfinite(out[1]) || !std::isfinite(out[2]))
-        throw Input_error(sites.origin.path, 0,
-                          "the spline's gradient at " + format_point(queries[rows[k]], sites.mode) +
-                              " is not a finite double");
+      if (jets[k])
+        store_planar_jet(sites, jets[k]->value, jets[k]->gradient.x(), jets[k]->gradient.y(),
+                         queries[rows[k]], s + 3 * rows[k]);
     }
   };
   fitted.sample = [&](Mesh& mesh, std::size_t k) {

@@ -108,7 +108,8 @@ struct Optimization_options {
 struct Fit_options {
   std::string command; // "fit" or "optimize", for messages and the report
   std::string input, triangles, report, grid_out, query, query_out, mesh_out, triangles_out;
-  std::string value_column; // --value-column, lower case; empty: f, or z of a height field
+  std::string value_column;         // --value-column, lower case; empty: f, or z of a height field
+  std::vector<std::string> columns; // --columns: the input's column names; empty: its header
   bool gradients_option = false;
   Gradient_mode gradients = Gradient_mode::given;
   std::string extrapolation_name = "none";

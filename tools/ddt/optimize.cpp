@@ -170,14 +170,8 @@ public:
   Optimization_report report(const std::string& initial, double min_angle_before,
                              double min_angle_after) const {
     DDT::Flip_statistics total;
-    for (const DDT::Flip_statistics& s : statistics_) {
-      total.number_of_swaps += s.number_of_swaps;
-      total.number_of_passes += s.number_of_passes;
-      total.number_of_evaluations += s.number_of_evaluations;
-      total.number_of_exact_evaluations += s.number_of_exact_evaluations;
-      total.number_of_invalid_candidates += s.number_of_invalid_candidates;
-      total.stopped_early = total.stopped_early || s.stopped_early;
-    }
+    for (const DDT::Flip_statistics& s : statistics_)
+      total += s;
     Optimization_report r;
     r.present = true;
     if (!rounds_.empty())

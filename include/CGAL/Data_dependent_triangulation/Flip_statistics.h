@@ -56,6 +56,26 @@ struct Flip_statistics {
   /// because the swap limit (`number_of_iterations`, which may be 0) was reached.
   bool stopped_early = false;
 
+  /// Adds the statistics of a later run on the same triangulation (a round of re-estimation):
+  /// the counts and decreases add up (the certified bounds with outward rounding), and the sum
+  /// stopped early if one run did.
+  Flip_statistics& operator+=(const Flip_statistics& later) {
+    typedef Interval_nt<true> I; // protects its own rounding mode
+    const I decrease = I(certified_decrease_lower, certified_decrease_upper) +
+                       I(later.certified_decrease_lower, later.certified_decrease_upper);
+    number_of_swaps += later.number_of_swaps;
+    number_of_passes += later.number_of_passes;
+    number_of_evaluations += later.number_of_evaluations;
+    number_of_invalid_candidates += later.number_of_invalid_candidates;
+    number_of_exact_evaluations += later.number_of_exact_evaluations;
+    approximate_decrease += later.approximate_decrease;
+    certified_decrease_lower = decrease.inf();
+    certified_decrease_upper = decrease.sup();
+    number_of_duplicate_points += later.number_of_duplicate_points;
+    stopped_early = stopped_early || later.stopped_early;
+    return *this;
+  }
+
   /// Given a certified enclosure `[before_lower, before_upper]` of the cost before the
   /// optimization, returns in `[after_lower, after_upper]` a certified enclosure of the cost after
   /// it (interval arithmetic with directed rounding), and whether it is finite, so that the caller

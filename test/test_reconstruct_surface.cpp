@@ -1,0 +1,169 @@
+// reconstruct_surface_from_points(): the stages in order, a plane reproduced by the B-spline fit,
+// the Clough-Tocher surface through the samples, the parallel run equal to the sequential one bit
+// for bit, and failures that stop at the failing stage with a message.
+#include "test_random.h"
+
+#include <CGAL/reconstruct_surface_from_points.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace reconstruct_surface_test {
+
+namespace DDT = CGAL::Data_dependent_triangulation;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point_3;
+typedef DDT::Reconstruction_stage Stage;
+typedef DDT::Surface_reconstruction_status Status;
+
+/// k x k jittered grid points of the unit square lifted to z = height(x, y).
+template <class Height> std::vector<Point_3> patch(int k, std::uint64_t seed, Height height) {
+  Portable_rng rng(seed);
+  std::vector<Point_3> points;
+  for (int j = 0; j < k; ++j)
+    for (int i = 0; i < k; ++i) {
+      const double x = (i + 0.5 + rng.uniform(-1. / 3, 1. / 3)) / k;
+      const double y = (j + 0.5 + rng.uniform(-1. / 3, 1. / 3)) / k;
+      points.emplace_back(x, y, height(x, y));
+    }
+  return points;
+}
+
+double paraboloid(double x, double y) {
+  return 0.5 * (x - 0.4) * (x - 0.4) + 0.3 * (y - 0.6) * (y - 0.6);
+}
+double plane(double x, double y) { return 0.3 * x - 0.2 * y + 0.1; }
+
+/// Records the observer's calls.
+struct Stage_log {
+  std::vector<std::pair<Stage, bool>>* calls;
+  void operator()(Stage stage, bool done, const DDT::Surface_reconstruction<K>&) const {
+    calls->emplace_back(stage, done);
+  }
+};
+
+TEST(Reconstruct_surface, runs_the_stages_in_order_and_fills_each_result) {
+  const std::vector<Point_3> points = patch(14, 1, paraboloid);
+  std::vector<std::pair<Stage, bool>> calls;
+  DDT::Surface_reconstruction_options options;
+  options.remesh_resolution = 9;
+  const auto r = DDT::reconstruct_surface_from_points(points, options, Stage_log{&calls});
+  ASSERT_TRUE(r.success()) << r.message;
+  const Stage order[] = {Stage::meshless_parameterization,
+                         Stage::triangulation,
+                         Stage::edge_swaps,
+                         Stage::mesh_parameterization,
+                         Stage::remeshing,
+                         Stage::smooth_surface,
+                         Stage::distances};
+  ASSERT_EQ(calls.size(), 2 * std::size(order));
+  for (std::size_t i = 0; i < std::size(order); ++i) {
+    EXPECT_EQ(calls[2 * i], std::make_pair(order[i], false));
+    EXPECT_EQ(calls[2 * i + 1], std::make_pair(order[i], true));
+  }
+  const std::size_t n = points.size();
+  EXPECT_EQ(r.triangulation.number_of_vertices(), n);
+  // a disk triangulation of n vertices, b of them on the border, has 2n - b - 2 triangles
+  EXPECT_EQ(r.triangulation.number_of_faces(), 2 * n - r.border_vertices - 2);
+  EXPECT_LE(r.cost_after_swaps, r.cost_before_swaps);
+  ASSERT_EQ(r.parameters.size(), n);
+  for (const K::Point_2& q : r.parameters)
+    EXPECT_TRUE(q.x() >= 0 && q.x() <= 1 && q.y() >= 0 && q.y() <= 1);
+  EXPECT_EQ(r.remesh.number_of_vertices(), 81u);
+  EXPECT_EQ(r.surface.number_of_vertices(), 65u * 65u);
+  EXPECT_TRUE(r.bspline.has_value());
+  EXPECT_LT(r.sample_distances.max, 1e-2);
+}
+
+TEST(Reconstruct_surface, the_bspline_fit_reproduces_a_plane) {
+  // The fit is linear in the data and reproduces constants: samples of a plane give control
+  // points, hence a surface, on that plane.
+  const std::vector<Point_3> points = patch(12, 2, plane);
+  const auto r =
+      DDT::reconstruct_surface_from_points(points, DDT::Surface_reconstruction_options());
+  ASSERT_TRUE(r.success()) << r.message;
+  for (const Point_3& p : r.surface.points())
+    EXPECT_NEAR(p.z(), plane(p.x(), p.y()), 1e-12);
+}
+
+TEST(Reconstruct_surface, the_clough_tocher_surface_passes_through_the_samples) {
+  const std::vector<Point_3> points = patch(10, 3, paraboloid);
+  DDT::Surface_reconstruction_options options;
+  options.surface = DDT::Reconstructed_surface::clough_tocher;
+  options.swaps = DDT::Reconstruction_swaps::thin_plate_energy;
+  const auto r = DDT::reconstruct_surface_from_points(points, options);
+  ASSERT_TRUE(r.success()) << r.message;
+  EXPECT_FALSE(r.bspline.has_value());
+  EXPECT_LT(r.sample_distances.max, 1e-12); // the corners of the sampled triangles
+  EXPECT_LE(r.cost_after_swaps, r.cost_before_swaps);
+  EXPECT_GT(r.surface_energy, 0);
+}
+
+TEST(Reconstruct_surface, the_parallel_run_is_the_sequential_one_bit_for_bit) {
+  const std::vector<Point_3> points = patch(20, 4, paraboloid);
+  DDT::Surface_reconstruction_options options;
+  options.swaps = DDT::Reconstruction_swaps::thin_plate_energy;
+  const auto sequential =
+      DDT::reconstruct_surface_from_points<CGAL::Sequential_tag>(points, options);
+  const auto parallel =
+      DDT::reconstruct_surface_from_points<CGAL::Parallel_if_available_tag>(points, options);
+  ASSERT_TRUE(sequential.success() && parallel.success());
+  EXPECT_EQ(sequential.cost_after_swaps, parallel.cost_after_swaps);
+  ASSERT_EQ(sequential.surface.number_of_vertices(), parallel.surface.number_of_vertices());
+  for (auto v : sequential.surface.vertices())
+    EXPECT_EQ(sequential.surface.point(v), parallel.surface.point(v));
+}
+
+TEST(Reconstruct_surface, refused_options_run_no_stage) {
+  DDT::Surface_reconstruction_options options;
+  options.border = DDT::Parameter_domain_border::circle;
+  options.remesh = DDT::Remesh_pattern::quad_grid;
+  std::vector<std::pair<Stage, bool>> calls;
+  const auto r =
+      DDT::reconstruct_surface_from_points(patch(8, 5, plane), options, Stage_log{&calls});
+  EXPECT_EQ(r.status, Status::invalid_options);
+  EXPECT_NE(r.message.find("unit square"), std::string::npos) << r.message;
+  EXPECT_TRUE(calls.empty());
+  options = DDT::Surface_reconstruction_options();
+  options.surface = DDT::Reconstructed_surface::clough_tocher;
+  options.control_points = 8;
+  EXPECT_FALSE(DDT::check_options(options).empty());
+}
+
+TEST(Reconstruct_surface, a_closed_surface_stops_at_the_meshless_stage) {
+  Portable_rng rng(6);
+  std::vector<Point_3> sphere;
+  while (sphere.size() < 400) {
+    const double x = rng.uniform(-1, 1), y = rng.uniform(-1, 1), z = rng.uniform(-1, 1);
+    const double r = std::sqrt(x * x + y * y + z * z);
+    if (r > 0.1 && r < 1)
+      sphere.emplace_back(x / r, y / r, z / r);
+  }
+  std::vector<std::pair<Stage, bool>> calls;
+  const auto r = DDT::reconstruct_surface_from_points(sphere, DDT::Surface_reconstruction_options(),
+                                                      Stage_log{&calls});
+  EXPECT_EQ(r.status, Status::meshless_parameterization_failed);
+  EXPECT_NE(r.message.find("meshless parameterization failed"), std::string::npos);
+  ASSERT_EQ(calls.size(), 1u); // begun, never finished
+  EXPECT_EQ(calls[0], std::make_pair(Stage::meshless_parameterization, false));
+}
+
+TEST(Reconstruct_surface, choice_names_round_trip) {
+  for (const auto& n : DDT::choice_names(DDT::Reconstruction_swaps())) {
+    DDT::Reconstruction_swaps parsed = DDT::Reconstruction_swaps::none;
+    EXPECT_TRUE(DDT::parse_choice(n.name, parsed));
+    EXPECT_EQ(parsed, n.value);
+    EXPECT_STREQ(DDT::choice_name(n.value), n.name);
+  }
+  DDT::Remesh_pattern remesh = DDT::Remesh_pattern::triangle_subdivision;
+  EXPECT_FALSE(DDT::parse_choice("hexagons", remesh));
+  EXPECT_EQ(remesh, DDT::Remesh_pattern::triangle_subdivision);
+  EXPECT_EQ(DDT::choice_list<DDT::Remesh_pattern>(), "grid, subdivision, triangle");
+}
+
+} // namespace reconstruct_surface_test
