@@ -17,7 +17,9 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <iomanip>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -225,6 +227,28 @@ TEST_F(Reconstruct_cli, degenerate_triangles_refuse_the_clough_tocher_surface_wi
         << run.err;
   }
   EXPECT_EQ(ddt({"reconstruct", "--input", patch}).status, 0);
+}
+
+// A point file may carry a header (any separator, extra columns noted), and .pts and .txt read as
+// .xyz: the same samples give the same surface.
+TEST_F(Reconstruct_cli, point_files_with_and_without_a_header_give_the_same_surface) {
+  const std::vector<Point_3> points = saddle(300, 23);
+  write_xyz("plain.xyz", points);
+  std::ostringstream header;
+  header << std::setprecision(17) << "id;X;Y;Z\n";
+  for (std::size_t i = 0; i < points.size(); ++i)
+    header << i << ';' << points[i].x() << ';' << points[i].y() << ';' << points[i].z() << '\n';
+  write_text(path("header.txt"), header.str());
+  const Ddt_result plain =
+      ddt({"reconstruct", "--input", path("plain.xyz"), "--report", path("a.json"), "--quiet"});
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  const Ddt_result named =
+      ddt({"reconstruct", "--input", path("header.txt"), "--report", path("b.json")});
+  ASSERT_EQ(named.status, 0) << named.err;
+  EXPECT_NE(named.err.find("ignoring column 'id'"), std::string::npos) << named.err;
+  EXPECT_EQ(report(path("a.json")).get<double>("rms_distance"),
+            report(path("b.json")).get<double>("rms_distance"));
+  EXPECT_EQ(report(path("b.json")).get<std::size_t>("samples"), points.size());
 }
 
 TEST_F(Reconstruct_cli, bad_input_exits_with_status_2_and_names_the_problem) {

@@ -138,8 +138,8 @@ private:
   std::size_t line_number_ = 0;
 };
 
-/// The columns of a point file without a header (.xyz, .txt): x y, x y z, or x y z nx ny nz by
-/// the number of fields on its first line; empty for other counts.
+/// The columns of a point file without a header (.xyz, .pts, .txt): x y, x y z, or x y z nx ny nz
+/// by the number of fields on its first line; empty for other counts.
 inline std::vector<std::string> implied_point_columns(std::size_t fields) {
   switch (fields) {
   case 2:
@@ -154,8 +154,8 @@ inline std::vector<std::string> implied_point_columns(std::size_t fields) {
 }
 
 /// A delimited file of numbers under a header line naming the columns: comma, semicolon, tab or
-/// blank separated (detected from the header); names compare without case. A .xyz or .txt file
-/// may leave the header out: its columns are then those of `implied_point_columns()`. Read in
+/// blank separated (detected from the header); names compare without case. A .xyz, .pts or .txt
+/// file may leave the header out: its columns are then those of `implied_point_columns()`. Read in
 /// two steps, so that the caller can check the header (and choose a mode from it) before any row
 /// is parsed.
 class Csv_reader {
@@ -281,11 +281,11 @@ private:
   /// A first line of numbers: the columns of a headerless point file, or an error.
   void imply_columns(const std::string& path, const std::string& line) {
     const std::string extension = lowercase_extension(path);
-    if (extension != "xyz" && extension != "txt")
+    if (extension != "xyz" && extension != "pts" && extension != "txt")
       throw Input_error(path, header_line_,
                         "missing header: the first line " + quote_input(line) +
-                            " holds numbers; expected column names such as x,y,f (only .xyz "
-                            "and .txt point files may leave the header out)");
+                            " holds numbers; expected column names such as x,y,f (only .xyz, "
+                            ".pts and .txt point files may leave the header out)");
     // blanks and tabs mix freely in point files: a tab separates as a blank does
     if (separator_ == '\t')
       separator_ = ' ';

@@ -1,7 +1,7 @@
-// Reading point clouds for `ddt reconstruct`: XYZ (x y z [nx ny nz] per line), CSV (header
-// x,y,z), and the vertices of an OFF or PLY file (its faces, if any, are not used, and the user is
-// told). Every problem is an Input_error naming the file and the line or point: nothing is skipped
-// or merged silently.
+// Reading point clouds for `ddt reconstruct`: XYZ, PTS or TXT (x y z [nx ny nz] per line, or
+// under a header), CSV (a header naming x,y,z), and the vertices of an OFF or PLY file (its faces,
+// if any, are not used, and the user is told). Every problem is an Input_error naming the file and
+// the line or point: nothing is skipped or merged silently.
 #ifndef DDT_TOOL_POINT_CLOUD_IO_H
 #define DDT_TOOL_POINT_CLOUD_IO_H
 
@@ -47,38 +47,19 @@ template <class Point_3> Point_cloud<Point_3> read_point_cloud(const std::string
   if (!std::ifstream(path))
     throw Input_error("cannot open " + path);
   const std::string extension = lowercase_extension(path);
-  if (extension == "xyz" || extension == "pts" || extension == "txt") {
-    Line_reader lines(path);
-    std::string line;
-    while (lines.next(line)) {
-      std::istringstream fields(line);
-      std::vector<std::string> words;
-      for (std::string w; fields >> w;)
-        words.push_back(w);
-      if (words.size() != 3 && words.size() != 6)
-        throw Input_error(path, lines.line_number(),
-                          std::to_string(words.size()) +
-                              " numbers, expected 3 (x y z) or 6 (x y z nx ny nz)");
-      double c[3];
-      for (std::size_t k = 0; k < words.size(); ++k) {
-        double value;
-        const Number_status status = parse_decimal(words[k], value);
-        if (status != Number_status::ok)
-          throw Input_error(path, lines.line_number(), number_problem(words[k], status));
-        if (k < 3)
-          c[k] = value;
-      }
-      cloud.ignored_normals = cloud.ignored_normals || words.size() == 6;
-      cloud.points.emplace_back(c[0], c[1], c[2]);
-      cloud.lines.push_back(lines.line_number());
-    }
-  } else if (extension == "csv") {
+  if (extension == "xyz" || extension == "pts" || extension == "txt" || extension == "csv") {
+    // x y z [nx ny nz] without a header, or any columns under a header naming x, y, z
     Csv_reader csv(path);
-    csv.note_unused_columns({"x", "y", "z"}, "x,y,z");
+    csv.note_unused_columns({"x", "y", "z", "nx", "ny", "nz"}, "x,y,z");
+    if (csv.header_line() == 0 && !csv.has("z"))
+      throw Input_error(path, csv.line_number(),
+                        std::to_string(csv.columns().size()) +
+                            " numbers, expected 3 (x y z) or 6 (x y z nx ny nz)");
     for (const char* name : {"x", "y", "z"})
       if (!csv.has(name))
         throw Input_error(path, csv.header_line(),
                           std::string("no column '") + name + "' (expected x,y,z)");
+    cloud.ignored_normals = csv.has("nx");
     std::vector<double> row;
     while (csv.next_row(row)) {
       cloud.points.emplace_back(row[csv.index_of("x")], row[csv.index_of("y")],
