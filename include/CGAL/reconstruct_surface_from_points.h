@@ -26,6 +26,8 @@
 #include <CGAL/tags.h>
 #include <CGAL/triangulate_parameterized_points.h>
 
+#include <boost/property_map/property_map.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -225,14 +227,10 @@ template <class Mesh> bool has_degenerate_triangles(const Mesh& mesh, std::strin
 template <class Kernel, class Mesh> class Parametric_vertex_data {
   typedef std::array<double, 3> Coordinates;
   typedef std::array<typename Kernel::Vector_3, 3> Projector;
-  template <class T> struct By_index {
-    typedef typename Mesh::Vertex_index key_type;
-    typedef T value_type;
-    typedef const T& reference;
-    typedef boost::readable_property_map_tag category;
-    const std::vector<T>* data;
-    friend reference get(const By_index& map, key_type v) { return (*map.data)[std::size_t(v)]; }
-  };
+  typedef typename boost::property_map<Mesh, CGAL::vertex_index_t>::const_type Vertex_index_map;
+  template <class T>
+  using By_index =
+      boost::iterator_property_map<typename std::vector<T>::const_iterator, Vertex_index_map>;
 
 public:
   typedef By_index<Coordinates> Value_map;
@@ -240,15 +238,16 @@ public:
   typedef Clough_tocher_interpolant_3<Mesh, Value_map, Gradient_map> Interpolant;
 
   explicit Parametric_vertex_data(const Mesh& mesh)
-      : projectors_(vertex_tangent_projectors<typename Kernel::Vector_3>(mesh)) {
+      : index_(get(CGAL::vertex_index, mesh)),
+        projectors_(vertex_tangent_projectors<typename Kernel::Vector_3>(mesh)) {
     for (auto v : mesh.vertices()) {
       const auto& p = mesh.point(v);
       coordinates_.push_back(
           {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}});
     }
   }
-  Value_map values() const { return {&coordinates_}; }
-  Gradient_map gradients() const { return {&projectors_}; }
+  Value_map values() const { return Value_map(coordinates_.cbegin(), index_); }
+  Gradient_map gradients() const { return Gradient_map(projectors_.cbegin(), index_); }
 
   /// The thin-plate energy of the surface over `mesh` (proper triangles).
   template <class ConcurrencyTag> double energy(const Mesh& mesh) const {
@@ -257,6 +256,7 @@ public:
   }
 
 private:
+  Vertex_index_map index_;
   std::vector<Coordinates> coordinates_;
   std::vector<Projector> projectors_;
 };
@@ -482,10 +482,10 @@ bool smooth_surface_stage(const std::vector<typename Kernel::Point_3>& points,
   // The vertex normals of the optimized triangulation (those of the energy swaps belonged to
   // the triangulation before them).
   const Parametric_vertex_data<Kernel, Mesh> data(r.triangulation);
-  typename Parametric_vertex_data<Kernel, Mesh>::Interpolant(r.triangulation, data.values(),
-                                                             data.gradients())
-      .sample(r.surface, r.surface_samples);
-  r.surface_energy = data.template energy<ConcurrencyTag>(r.triangulation);
+  const typename Parametric_vertex_data<Kernel, Mesh>::Interpolant interpolant(
+      r.triangulation, data.values(), data.gradients());
+  interpolant.sample(r.surface, r.surface_samples);
+  r.surface_energy = CGAL::to_double(interpolant.template thin_plate_energy<ConcurrencyTag>());
   return finite_energy(r.surface_energy, r);
 }
 

@@ -199,14 +199,9 @@ py::tuple sample_surface(const Surface_fit& fit, std::size_t subdivisions) {
   return py::make_tuple(p, t, v);
 }
 
-/// A mesh of the reconstruction as {"vertices": (V, 3), "faces": (F, d)}: d = 3, or 4 for a quad
+/// The faces of a mesh of the reconstruction as (F, d) vertex indices: d = 3, or 4 for a quad
 /// remesh.
-py::dict mesh_arrays(const Reconstruction::Mesh& mesh) {
-  py::array_t<double> vertices({std::size_t(mesh.number_of_vertices()), std::size_t(3)});
-  auto v = vertices.mutable_unchecked<2>();
-  for (auto vertex : mesh.vertices())
-    for (int c = 0; c < 3; ++c)
-      v(std::size_t(vertex), c) = mesh.point(vertex)[c];
+py::array_t<std::int64_t> face_array(const Reconstruction::Mesh& mesh) {
   const std::size_t degree = mesh.is_empty() ? 3 : mesh.degree(*mesh.faces().begin());
   py::array_t<std::int64_t> faces({std::size_t(mesh.number_of_faces()), degree});
   auto f = faces.mutable_unchecked<2>();
@@ -220,9 +215,19 @@ py::dict mesh_arrays(const Reconstruction::Mesh& mesh) {
     }
     ++row;
   }
+  return faces;
+}
+
+/// A mesh of the reconstruction as {"vertices": (V, 3), "faces": face_array()}.
+py::dict mesh_arrays(const Reconstruction::Mesh& mesh) {
+  py::array_t<double> vertices({std::size_t(mesh.number_of_vertices()), std::size_t(3)});
+  auto v = vertices.mutable_unchecked<2>();
+  for (auto vertex : mesh.vertices())
+    for (int c = 0; c < 3; ++c)
+      v(std::size_t(vertex), c) = mesh.point(vertex)[c];
   py::dict d;
   d["vertices"] = vertices;
-  d["faces"] = faces;
+  d["faces"] = face_array(mesh);
   return d;
 }
 
@@ -308,7 +313,7 @@ py::dict reconstruct(const Doubles& points, const Reconstruction_settings& setti
     r.emplace(ddt_python::reconstruct(xyz, n, options));
   }
   py::dict out;
-  out["triangles"] = mesh_arrays(r->triangulation)["faces"];
+  out["triangles"] = face_array(r->triangulation);
   py::array_t<double> parameters({n, std::size_t(2)});
   for (std::size_t i = 0; i < n; ++i) {
     parameters.mutable_at(i, 0) = r->parameters[i].x();

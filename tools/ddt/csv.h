@@ -260,18 +260,14 @@ private:
   /// The columns named by the caller; the first line is data if it holds numbers.
   void name_columns(const std::string& path, const std::string& line,
                     const std::vector<std::string>& names) {
-    if (separator_ == '\t')
-      separator_ = ' ';
-    const std::size_t fields = split_fields(line, separator_).size();
+    const std::size_t fields = data_fields(line);
     if (names.size() != fields)
       throw Input_error(path, header_line_,
                         "--columns names " + std::to_string(names.size()) + " columns, but line " +
                             std::to_string(header_line_) + " has " + std::to_string(fields) +
                             " fields");
-    if (holds_numbers(columns_)) {
-      first_row_ = line;
-      header_line_ = 0;
-    }
+    if (holds_numbers(columns_))
+      keep_as_first_row(line);
     columns_.clear();
     for (const std::string& name : names)
       columns_.push_back(lower_case(name));
@@ -286,10 +282,7 @@ private:
                         "missing header: the first line " + quote_input(line) +
                             " holds numbers; expected column names such as x,y,f (only .xyz, "
                             ".pts and .txt point files may leave the header out)");
-    // blanks and tabs mix freely in point files: a tab separates as a blank does
-    if (separator_ == '\t')
-      separator_ = ' ';
-    const std::size_t fields = split_fields(line, separator_).size();
+    const std::size_t fields = data_fields(line);
     columns_ = implied_point_columns(fields);
     if (columns_.empty())
       throw Input_error(path, header_line_,
@@ -297,6 +290,19 @@ private:
                             " numbers on the first line of a point file "
                             "without a header: expected x y, x y z or x y z nx ny nz (or a header "
                             "line naming the columns)");
+    keep_as_first_row(line);
+  }
+
+  /// The number of fields of `line` read as data; blanks and tabs mix freely in data rows, so a
+  /// tab separates as a blank does.
+  std::size_t data_fields(const std::string& line) {
+    if (separator_ == '\t')
+      separator_ = ' ';
+    return split_fields(line, separator_).size();
+  }
+
+  /// The first line is a data row (there is no header line): next_row() returns it first.
+  void keep_as_first_row(const std::string& line) {
     first_row_ = line;
     header_line_ = 0;
   }
