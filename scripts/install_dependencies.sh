@@ -9,7 +9,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build ccache
   libcgal-dev libeigen3-dev libboost-dev libboost-program-options-dev libgmp-dev libmpfr-dev
-  libgtest-dev libbenchmark-dev libtbb-dev
+  libgtest-dev libbenchmark-dev libtbb-dev libmetis-dev
   python3-matplotlib python3-scipy python3-numpy
   python3-dev pybind11-dev python3-pytest
   doxygen graphviz libjs-mathjax

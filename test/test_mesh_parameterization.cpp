@@ -718,14 +718,14 @@ TEST(Mesh_parameterization, one_factorization_equals_cgal_default_bit_for_bit) {
     ASSERT_TRUE(once[i] == twice[i]) << "vertex " << i;
 }
 
-// Another matrix (even at the same address) is factorized again.
-TEST(Mesh_parameterization, one_factorization_refactorizes_another_matrix) {
-  typedef DDT::internal::Factorize_once_solver_traits Traits;
+/// A solver traits' cache of factors: another matrix (even at the same address) is factorized
+/// again.
+template <class Traits> void expect_refactorization_of_another_matrix() {
   Traits traits;
-  Traits::Matrix a(3); // the square constructor (see Square_eigen_sparse_matrix)
+  typename Traits::Matrix a(3); // the square constructor (see Square_eigen_sparse_matrix)
   for (int i = 0; i < 3; ++i)
     a.set_coef(i, i, 2.0, true);
-  Traits::Vector b(3), x(3);
+  typename Traits::Vector b(3), x(3);
   for (int i = 0; i < 3; ++i)
     b[i] = 1;
   double d = 0;
@@ -735,6 +735,33 @@ TEST(Mesh_parameterization, one_factorization_refactorizes_another_matrix) {
   ASSERT_TRUE(traits.linear_solver(a, b, x, d));
   EXPECT_DOUBLE_EQ(x[0], 0.25);
   EXPECT_DOUBLE_EQ(x[1], 0.5);
+}
+
+// The direct solve (with METIS) and CGAL's BiCGSTAB solve the same systems: the parameter points
+// agree to the iteration's tolerance, and the direct one factorizes another matrix again.
+TEST(Mesh_parameterization, nested_dissection_solve_equals_cgal_default_to_its_tolerance) {
+  if (!DDT::internal::nested_dissection_lu_available)
+    GTEST_SKIP() << "METIS is not linked";
+  Mesh m = grid_mesh(
+      30, [](double x, double y) { return 0.3 * std::sin(3 * x) * std::cos(2 * y); },
+      [](double t) { return t * t * (3 - 2 * t); });
+  const std::vector<Point_2> direct =
+      mean_value_uv<DDT::internal::Nested_dissection_solver_traits>(m);
+  const std::vector<Point_2> iterative =
+      mean_value_uv<CGAL::Eigen_solver_traits<DDT::internal::BiCGSTAB_incomplete_lut>>(m);
+  ASSERT_EQ(direct.size(), m.number_of_vertices());
+  ASSERT_EQ(direct.size(), iterative.size());
+  double largest = 0;
+  for (std::size_t i = 0; i < direct.size(); ++i)
+    largest = std::max(largest, std::sqrt(CGAL::squared_distance(direct[i], iterative[i])));
+  EXPECT_LT(largest, 1e-10);
+
+  expect_refactorization_of_another_matrix<DDT::internal::Nested_dissection_solver_traits>();
+}
+
+// Another matrix (even at the same address) is factorized again.
+TEST(Mesh_parameterization, one_factorization_refactorizes_another_matrix) {
+  expect_refactorization_of_another_matrix<DDT::internal::Factorize_once_solver_traits>();
 }
 
 } // namespace mesh_parameterization_test

@@ -674,6 +674,30 @@ TEST(Meshless_parameterization, iterative_solve_equals_lu_within_its_tolerance) 
   EXPECT_EQ(a.number_of_flipped_local_triangles, b.number_of_flipped_local_triangles);
 }
 
+// The default solve (nested dissection where METIS is linked) and the COLAMD-ordered LU are both
+// direct solves of the same system: the parameter points agree to rounding (1e-12 of the
+// domain), and the default is the named nested-dissection solve bit for bit.
+TEST(Meshless_parameterization, default_solve_equals_colamd_lu_to_rounding) {
+  const Cloud c = make_disk_cloud(41, 60, 2500, saddle);
+  std::vector<Epick::Point_2> automatic, nested, colamd;
+  const auto a = parameterize_with<CGAL::Sequential_tag>(c, automatic);
+  const auto b = parameterize_with<CGAL::Sequential_tag>(
+      c, nested, DDT::Meshless_linear_solver::nested_dissection_lu);
+  const auto d =
+      parameterize_with<CGAL::Sequential_tag>(c, colamd, DDT::Meshless_linear_solver::sparse_lu);
+  ASSERT_EQ(a.status, Status::success) << a.message;
+  ASSERT_EQ(b.status, Status::success) << b.message;
+  ASSERT_EQ(d.status, Status::success) << d.message;
+  ASSERT_EQ(automatic.size(), colamd.size());
+  double largest = 0;
+  for (std::size_t i = 0; i < automatic.size(); ++i) {
+    ASSERT_TRUE(automatic[i] == nested[i]) << i;
+    largest = std::max(largest, std::sqrt(CGAL::squared_distance(automatic[i], colamd[i])));
+  }
+  EXPECT_LT(largest, 1e-12);
+  EXPECT_EQ(a.number_of_flipped_local_triangles, d.number_of_flipped_local_triangles);
+}
+
 /// The former orientation pass: lazy Prim with a heap of all candidate edges.
 std::vector<int> lazy_prim_signs(const DDT::internal::Meshless_index_lists& graph,
                                  const std::vector<std::array<double, 3>>& normals) {

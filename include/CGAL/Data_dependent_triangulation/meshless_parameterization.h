@@ -601,7 +601,9 @@ whose weights are not all finite and positive in floating point).
 
 Parameter points of the boundary: `boundary_parameters` if given, else the loop placed
 counterclockwise on the `parameter_domain_border` by chord length. The system of the interior
-points is solved by `Eigen::SparseLU` (the matrix is not symmetric).
+points is solved by `Eigen::SparseLU` (the matrix is not symmetric), after a nested-dissection
+ordering of its rows and columns where METIS is linked (`CGAL_METIS_ENABLED`, see
+`Meshless_linear_solver`).
 
 Orientation of the local planes (for `number_of_flipped_local_triangles` only): the normals are made
 consistent by propagation along a maximum-|n_i . n_j| spanning tree of the symmetrized neighbourhood
@@ -637,12 +639,12 @@ by the same code from the same data, so the output is that of `CGAL::Sequential_
         boundary loop, and the flipped-triangle quality count.
 
 Complexity: O(n log n) for the kd-tree, O(n k log k) for the local triangulations, then the sparse
-LU factorisation (COLAMD ordering); O(n log n) for the orientation of the local planes (an indexed
-heap, O(n) memory). Deterministic: the same input gives the same output.
-Terminates on every input. Limitations: the automatic boundary is that of a reconstruction
-(strongly concave stretches may be bridged; pass `boundary_points` then); the one-to-one property of
-Floater's theorem holds for the linear system, not necessarily for a Delaunay triangulation of
-the uv points.
+LU factorisation (nested-dissection ordering with METIS, else COLAMD); O(n log n) for the
+orientation of the local planes (an indexed heap, O(n) memory). Deterministic: the same input gives
+the same output. Terminates on every input. Limitations: the automatic boundary is that of a
+reconstruction (strongly concave stretches may be bridged; pass `boundary_points` then); the
+one-to-one property of Floater's theorem holds for the linear system, not necessarily for a Delaunay
+triangulation of the uv points.
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class Point_2,
           class NamedParameters = CGAL::parameters::Default_named_parameters>

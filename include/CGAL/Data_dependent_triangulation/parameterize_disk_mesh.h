@@ -16,6 +16,7 @@
 
 #include <CGAL/Data_dependent_triangulation/Choice_names.h>
 #include <CGAL/Data_dependent_triangulation/internal/Mesh_parameterization_helpers.h>
+#include <CGAL/Data_dependent_triangulation/internal/Nested_dissection_lu.h>
 #include <CGAL/Data_dependent_triangulation/parameters.h>
 
 #include <CGAL/Eigen_solver_traits.h>
@@ -52,6 +53,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <type_traits>
@@ -321,6 +323,26 @@ struct Iterative_authalic_solver_traits : CGAL::Eigen_solver_traits<BiCGSTAB_inc
   typedef Square_eigen_sparse_matrix Matrix;
 };
 
+// A 64-bit fingerprint (FNV-1a) of a sparse matrix's size, pattern and value bits: the solver
+// traits below factorize again only for another matrix.
+template <class SparseMatrix> std::uint64_t sparse_matrix_fingerprint(const SparseMatrix& m) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](std::uint64_t x) {
+    h ^= x;
+    h *= 1099511628211ull;
+  };
+  mix(std::uint64_t(m.rows()));
+  for (Eigen::Index c = 0; c < m.outerSize(); ++c)
+    for (typename SparseMatrix::InnerIterator it(m, c); it; ++it) {
+      std::uint64_t bits;
+      const double value = it.value();
+      std::memcpy(&bits, &value, sizeof bits);
+      mix(std::uint64_t(it.index()) ^ (std::uint64_t(c) << 32));
+      mix(bits);
+    }
+  return h;
+}
+
 // CGAL's default solver of the fixed-border methods (BiCGSTAB with an incomplete LU
 // preconditioner, Eigen's default tolerance), which CGAL calls twice on the same matrix (for u,
 // then v) and so factorizes twice. This one keeps the preconditioner of the last matrix it
@@ -335,7 +357,7 @@ struct Factorize_once_solver_traits : CGAL::Eigen_solver_traits<BiCGSTAB_incompl
 
   bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D) {
     D = 1; // CGAL does not use homogeneous coordinates
-    const std::uint64_t print = fingerprint(A.eigen_object());
+    const std::uint64_t print = sparse_matrix_fingerprint(A.eigen_object());
     if (factorized_ != &A || fingerprint_ != print || !solver_ok_) {
       solver().compute(A.eigen_object());
       factorized_ = &A;
@@ -349,28 +371,57 @@ struct Factorize_once_solver_traits : CGAL::Eigen_solver_traits<BiCGSTAB_incompl
   }
 
 private:
-  template <class SparseMatrix> static std::uint64_t fingerprint(const SparseMatrix& m) {
-    std::uint64_t h = 1469598103934665603ull; // FNV-1a over the rows, columns and value bits
-    auto mix = [&h](std::uint64_t x) {
-      h ^= x;
-      h *= 1099511628211ull;
-    };
-    mix(std::uint64_t(m.rows()));
-    for (Eigen::Index c = 0; c < m.outerSize(); ++c)
-      for (typename SparseMatrix::InnerIterator it(m, c); it; ++it) {
-        std::uint64_t bits;
-        const double value = it.value();
-        std::memcpy(&bits, &value, sizeof bits);
-        mix(std::uint64_t(it.index()) ^ (std::uint64_t(c) << 32));
-        mix(bits);
-      }
-    return h;
-  }
-
   const Matrix* factorized_ = nullptr;
   std::uint64_t fingerprint_ = 0;
   bool solver_ok_ = false;
 };
+
+// The fixed-border methods' systems solved directly (Nested_dissection_lu, with METIS): exact to
+// rounding where BiCGSTAB stops at its tolerance or iteration limit, and faster on large meshes.
+// The barycentric and mean value weights give diagonally dominant M-matrices (pivots on the
+// diagonal); where the cotangent weights of the conformal and authalic maps are negative, the
+// pivot threshold lets the factorization leave the diagonal. The factors of the last matrix
+// serve both right-hand sides, as above.
+struct Nested_dissection_solver_traits : CGAL::Eigen_solver_traits<BiCGSTAB_incomplete_lut> {
+  typedef CGAL::Eigen_solver_traits<BiCGSTAB_incomplete_lut> Base;
+  using Base::Matrix;
+  using Base::NT;
+  using Base::Vector;
+
+  bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D) {
+    D = 1; // CGAL does not use homogeneous coordinates
+    const std::uint64_t print = sparse_matrix_fingerprint(A.eigen_object());
+    if (!factors_)
+      factors_ = std::make_shared<Factors>();
+    Factors& f = *factors_;
+    if (f.matrix != &A || f.fingerprint != print || !f.lu.ok()) {
+      f.matrix = &A;
+      f.fingerprint = print;
+      if (!f.lu.compute(A.eigen_object()))
+        return false;
+    }
+    const Eigen::MatrixXd x = f.lu.solve(B);
+    if (!x.allFinite())
+      return false;
+    X = x.col(0);
+    return true;
+  }
+
+private:
+  // The factors of the last matrix, shared by copies (CGAL copies its solver traits, and a
+  // factorization cannot be copied).
+  struct Factors {
+    Nested_dissection_lu lu;
+    const Matrix* matrix = nullptr;
+    std::uint64_t fingerprint = 0;
+  };
+  std::shared_ptr<Factors> factors_;
+};
+
+// The solver of the fixed-border methods: the direct one where METIS is linked.
+typedef std::conditional_t<nested_dissection_lu_available, Nested_dissection_solver_traits,
+                           Factorize_once_solver_traits>
+    Fixed_border_solver_traits;
 
 // Runs one CGAL parameterizer on a mesh whose internal vertex_point map holds the points.
 template <class Border, class TriangleMesh, class Halfedge, class UVMap>
@@ -379,28 +430,27 @@ SMP::Error_code run_cgal_parameterizer(TriangleMesh& mesh, Halfedge bhd, UVMap u
                                        unsigned int iterations) {
   switch (method) {
   case Mesh_parameterization_method::tutte_barycentric:
-    return SMP::parameterize(
-        mesh,
-        SMP::Barycentric_mapping_parameterizer_3<TriangleMesh, Border,
-                                                 Factorize_once_solver_traits>(),
-        bhd, uv);
+    return SMP::parameterize(mesh,
+                             SMP::Barycentric_mapping_parameterizer_3<TriangleMesh, Border,
+                                                                      Fixed_border_solver_traits>(),
+                             bhd, uv);
   case Mesh_parameterization_method::mean_value:
     return SMP::parameterize(
         mesh,
         SMP::Mean_value_coordinates_parameterizer_3<TriangleMesh, Border,
-                                                    Factorize_once_solver_traits>(),
+                                                    Fixed_border_solver_traits>(),
         bhd, uv);
   case Mesh_parameterization_method::discrete_conformal:
     return SMP::parameterize(
         mesh,
         SMP::Discrete_conformal_map_parameterizer_3<TriangleMesh, Border,
-                                                    Factorize_once_solver_traits>(),
+                                                    Fixed_border_solver_traits>(),
         bhd, uv);
   case Mesh_parameterization_method::discrete_authalic:
-    return SMP::parameterize(mesh,
-                             SMP::Discrete_authalic_parameterizer_3<TriangleMesh, Border,
-                                                                    Factorize_once_solver_traits>(),
-                             bhd, uv);
+    return SMP::parameterize(
+        mesh,
+        SMP::Discrete_authalic_parameterizer_3<TriangleMesh, Border, Fixed_border_solver_traits>(),
+        bhd, uv);
   case Mesh_parameterization_method::lscm:
     return SMP::parameterize(mesh, SMP::LSCM_parameterizer_3<TriangleMesh>(), bhd, uv);
   case Mesh_parameterization_method::arap: {
@@ -641,6 +691,13 @@ power of two that brings their bounding-box diagonal into [1, 2) (CGAL's fixed-b
 unit border rows with weights that scale like 1/length or 1/length^2, and ARAP weighs squared
 lengths against a fixed number). The scaling is exact, and undone exactly before the function
 returns: `mesh` is unchanged. A mesh whose diagonal is already in [1, 2) is not scaled.
+
+The linear systems of the fixed-border methods (Tutte barycentric, mean value, discrete conformal
+and discrete authalic) are solved directly where METIS is linked (`CGAL_METIS_ENABLED`, CMake
+target `CGAL::METIS_support`): `Eigen::SparseLU` after a nested-dissection ordering of rows and
+columns, one factorization for u and v. Without METIS they are solved by CGAL's default, BiCGSTAB
+with an incomplete LU preconditioner (computed once for u and v). The iterative authalic method
+always uses the latter, LSCM and ARAP CGAL's own solvers.
 
 \tparam TriangleMesh a model of `FaceListGraph` and `MutableFaceGraph` (CGAL attaches dynamic
         property maps to it); with a `vertex_point_map`, a model of `FaceListGraph` whose copy is

@@ -5,18 +5,20 @@
 // right-hand sides (u and v). Lambda is row-stochastic with positive weights, so the matrix is a
 // non-singular M-matrix (every interior point reaches the boundary), but not symmetric.
 //
-// The default is a direct LU factorization (COLAMD ordering), exact to rounding. BiCGSTAB with an
-// incomplete LU preconditioner (computed once for both right-hand sides) is offered as the
-// alternative; measured on the wavy height field (2-core machine, see
-// benchmark/results/reconstruct_scale.md) it needs 26-28 iterations per right-hand side at 10^5
-// samples and 86 at 10^6, and each iteration costs about as much as a triangular solve of the
-// preconditioner's (fill factor 10) factors: slower than the LU solve at both sizes, so it is not
-// the default.
+// The default is a direct LU factorization after a nested-dissection ordering of rows and columns
+// (Nested_dissection_lu.h; with METIS), else after a COLAMD ordering of the columns; both are
+// exact to rounding. On 10^6 samples of the wavy height field (2-core machine,
+// benchmark/results/reconstruct_scale.md) the meshless stage of `ddt reconstruct` took 72 s with
+// the first against 98 s with the second. BiCGSTAB with an incomplete LU preconditioner (computed
+// once for both right-hand sides) is offered as the alternative: 26-28 iterations per right-hand
+// side at 10^5 samples and 86 at 10^6, each about a triangular solve of the preconditioner's
+// (fill factor 10) factors; slower than the COLAMD-ordered LU at both sizes.
 
 #ifndef CGAL_DATA_DEPENDENT_TRIANGULATION_INTERNAL_MESHLESS_LINEAR_SOLVE_H
 #define CGAL_DATA_DEPENDENT_TRIANGULATION_INTERNAL_MESHLESS_LINEAR_SOLVE_H
 
 #include <CGAL/Data_dependent_triangulation/internal/Meshless_neighbourhoods.h>
+#include <CGAL/Data_dependent_triangulation/internal/Nested_dissection_lu.h>
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
@@ -34,14 +36,20 @@ namespace Data_dependent_triangulation {
 /// The linear solver of `meshless_parameterize()` (named parameter
 /// `parameters::meshless_linear_solver()`).
 enum class Meshless_linear_solver {
-  /// The default: currently `sparse_lu` (the faster of the two at 10^5 and 10^6 samples).
+  /// The default: `nested_dissection_lu` where METIS is linked (`CGAL_METIS_ENABLED`), else
+  /// `sparse_lu` (the fastest at 10^5 and 10^6 samples).
   automatic,
-  /// `Eigen::SparseLU` with the COLAMD ordering: exact to rounding, memory grows like n log n.
+  /// `Eigen::SparseLU` with the COLAMD ordering of the columns and partial pivoting: exact to
+  /// rounding.
   sparse_lu,
   /// `Eigen::BiCGSTAB` with an `Eigen::IncompleteLUT` preconditioner, to a relative residual
   /// |A x - b| <= 1e-12 |b| (2-norm, each right-hand side); falls back to `sparse_lu` if it does
   /// not converge.
-  iterative
+  iterative,
+  /// `Eigen::SparseLU` after a nested-dissection ordering (METIS) of rows and columns, pivots on
+  /// the diagonal: exact to rounding, about a third of the fill of `sparse_lu` on 10^6 samples.
+  /// Without METIS, `sparse_lu`.
+  nested_dissection_lu
 };
 
 namespace internal {
@@ -88,11 +96,28 @@ inline bool meshless_solve_iteratively(const Meshless_matrix& matrix, const Eige
   return true;
 }
 
+// False (and x untouched) without METIS or if the factorization fails.
+inline bool meshless_solve_by_nested_dissection(const Meshless_matrix& matrix,
+                                                const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) {
+  Nested_dissection_lu solver;
+  if (!solver.compute(matrix))
+    return false;
+  Eigen::MatrixXd y = solver.solve(rhs);
+  if (!y.allFinite())
+    return false;
+  x = std::move(y);
+  return true;
+}
+
 /// Solves `matrix x = rhs` with `solver`. Returns false with a message if no solution was found.
 inline bool solve_meshless_system(const Meshless_matrix& matrix, const Eigen::MatrixXd& rhs,
                                   Eigen::MatrixXd& x, Meshless_linear_solver solver,
                                   std::string& message) {
   if (solver == Meshless_linear_solver::iterative && meshless_solve_iteratively(matrix, rhs, x))
+    return true;
+  if ((solver == Meshless_linear_solver::automatic ||
+       solver == Meshless_linear_solver::nested_dissection_lu) &&
+      meshless_solve_by_nested_dissection(matrix, rhs, x))
     return true;
   return meshless_solve_by_lu(matrix, rhs, x, message);
 }
