@@ -76,8 +76,10 @@ else()
   message(STATUS "oneTBB not found (libtbb-dev): parallel code paths are not built")
 endif()
 # METIS orders the sparse solves of the meshless and mesh parameterizations by nested dissection
-# (CGAL_METIS_ENABLED; internal/Nested_dissection_lu.h): a third of COLAMD's fill and 2.6 times
-# faster on 10^6 samples. Optional like oneTBB: without it those solves keep COLAMD and BiCGSTAB.
+# (CGAL_METIS_ENABLED; internal/Nested_dissection_lu.h): on 10^6 samples the meshless stage took
+# 72 s instead of 98 s and the mesh parameterization 32 s instead of 74 s
+# (benchmark/results/reconstruct_scale.md). Optional like oneTBB: without it those solves keep
+# COLAMD and BiCGSTAB.
 find_package(METIS QUIET)
 include(CGAL_METIS_support)
 if(TARGET CGAL::METIS_support)

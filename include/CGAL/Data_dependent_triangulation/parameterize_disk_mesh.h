@@ -343,13 +343,14 @@ template <class SparseMatrix> std::uint64_t sparse_matrix_fingerprint(const Spar
   return h;
 }
 
-// CGAL's default solver of the fixed-border methods (BiCGSTAB with an incomplete LU
-// preconditioner, Eigen's default tolerance), which CGAL calls twice on the same matrix (for u,
-// then v) and so factorizes twice. This one keeps the preconditioner of the last matrix it
-// factorized and recomputes it only for another matrix (another address or other entries: a
-// 64-bit fingerprint of the pattern and the values). Same preconditioner, same iterations: the
-// solutions are those of CGAL's default bit for bit, at one factorization instead of two.
-struct Factorize_once_solver_traits : CGAL::Eigen_solver_traits<BiCGSTAB_incomplete_lut> {
+// Solver traits for CGAL's fixed-border methods, which call the solver twice on the same matrix
+// (for u, then v): these factorize (or precondition) only for another matrix (another address or
+// other entries: a 64-bit fingerprint of the pattern and the values). The factors are shared by
+// copies of the traits: CGAL copies its solver traits, and a factorization cannot be copied.
+// Factorization: a class with the type Factors and static compute(Factors&, matrix) and
+// solve(const Factors&, b, x), each false on failure.
+template <class Factorization>
+struct Factorize_once_traits : CGAL::Eigen_solver_traits<BiCGSTAB_incomplete_lut> {
   typedef CGAL::Eigen_solver_traits<BiCGSTAB_incomplete_lut> Base;
   using Base::Matrix;
   using Base::NT;
@@ -358,65 +359,65 @@ struct Factorize_once_solver_traits : CGAL::Eigen_solver_traits<BiCGSTAB_incompl
   bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D) {
     D = 1; // CGAL does not use homogeneous coordinates
     const std::uint64_t print = sparse_matrix_fingerprint(A.eigen_object());
-    if (factorized_ != &A || fingerprint_ != print || !solver_ok_) {
-      solver().compute(A.eigen_object());
-      factorized_ = &A;
-      fingerprint_ = print;
-      solver_ok_ = solver().info() == Eigen::Success;
-      if (!solver_ok_)
+    if (!cache_)
+      cache_ = std::make_shared<Cache>();
+    Cache& c = *cache_;
+    if (c.matrix != &A || c.fingerprint != print || !c.ok) {
+      c.matrix = &A;
+      c.fingerprint = print;
+      c.ok = Factorization::compute(c.factors, A.eigen_object());
+      if (!c.ok)
         return false;
     }
-    X = solver().solve(B);
-    return solver().info() == Eigen::Success;
+    return Factorization::solve(c.factors, B, X);
   }
 
 private:
-  const Matrix* factorized_ = nullptr;
-  std::uint64_t fingerprint_ = 0;
-  bool solver_ok_ = false;
+  struct Cache {
+    typename Factorization::Factors factors;
+    const Matrix* matrix = nullptr;
+    std::uint64_t fingerprint = 0;
+    bool ok = false;
+  };
+  std::shared_ptr<Cache> cache_;
 };
+
+// CGAL's default solver of the fixed-border methods: BiCGSTAB with an incomplete LU
+// preconditioner, Eigen's default tolerance. Same preconditioner, same iterations: through
+// Factorize_once_traits the solutions are those of CGAL's default bit for bit, at one
+// preconditioner instead of two.
+struct Incomplete_lut_bicgstab {
+  typedef BiCGSTAB_incomplete_lut Factors;
+  template <class SparseMatrix> static bool compute(Factors& solver, const SparseMatrix& a) {
+    solver.compute(a);
+    return solver.info() == Eigen::Success;
+  }
+  template <class Vector> static bool solve(const Factors& solver, const Vector& b, Vector& x) {
+    x = solver.solve(b);
+    return solver.info() == Eigen::Success;
+  }
+};
+typedef Factorize_once_traits<Incomplete_lut_bicgstab> Factorize_once_solver_traits;
 
 // The fixed-border methods' systems solved directly (Nested_dissection_lu, with METIS): exact to
 // rounding where BiCGSTAB stops at its tolerance or iteration limit, and faster on large meshes.
 // The barycentric and mean value weights give diagonally dominant M-matrices (pivots on the
 // diagonal); where the cotangent weights of the conformal and authalic maps are negative, the
-// pivot threshold lets the factorization leave the diagonal. The factors of the last matrix
-// serve both right-hand sides, as above.
-struct Nested_dissection_solver_traits : CGAL::Eigen_solver_traits<BiCGSTAB_incomplete_lut> {
-  typedef CGAL::Eigen_solver_traits<BiCGSTAB_incomplete_lut> Base;
-  using Base::Matrix;
-  using Base::NT;
-  using Base::Vector;
-
-  bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D) {
-    D = 1; // CGAL does not use homogeneous coordinates
-    const std::uint64_t print = sparse_matrix_fingerprint(A.eigen_object());
-    if (!factors_)
-      factors_ = std::make_shared<Factors>();
-    Factors& f = *factors_;
-    if (f.matrix != &A || f.fingerprint != print || !f.lu.ok()) {
-      f.matrix = &A;
-      f.fingerprint = print;
-      if (!f.lu.compute(A.eigen_object()))
-        return false;
-    }
-    const Eigen::MatrixXd x = f.lu.solve(B);
-    if (!x.allFinite())
+// pivot threshold lets the factorization leave the diagonal.
+struct Nested_dissection_factorization {
+  typedef Nested_dissection_lu Factors;
+  template <class SparseMatrix> static bool compute(Factors& lu, const SparseMatrix& a) {
+    return lu.compute(a);
+  }
+  template <class Vector> static bool solve(const Factors& lu, const Vector& b, Vector& x) {
+    const Eigen::MatrixXd solution = lu.solve(b);
+    if (!solution.allFinite())
       return false;
-    X = x.col(0);
+    x = solution.col(0);
     return true;
   }
-
-private:
-  // The factors of the last matrix, shared by copies (CGAL copies its solver traits, and a
-  // factorization cannot be copied).
-  struct Factors {
-    Nested_dissection_lu lu;
-    const Matrix* matrix = nullptr;
-    std::uint64_t fingerprint = 0;
-  };
-  std::shared_ptr<Factors> factors_;
 };
+typedef Factorize_once_traits<Nested_dissection_factorization> Nested_dissection_solver_traits;
 
 // The solver of the fixed-border methods: the direct one where METIS is linked.
 typedef std::conditional_t<nested_dissection_lu_available, Nested_dissection_solver_traits,
