@@ -16,17 +16,18 @@
 //   output.off: default point_cloud_to_smooth_surface.off
 
 #include <CGAL/Data_dependent_triangulation/Discrete_curvature_criterion_3.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Data_dependent_triangulation/fit_bspline_surface.h>
 #include <CGAL/Data_dependent_triangulation/flip_border_chords.h>
+#include <CGAL/Data_dependent_triangulation/flip_degenerate_triangles.h>
 #include <CGAL/Data_dependent_triangulation/meshless_parameterization.h>
 #include <CGAL/Data_dependent_triangulation/optimize_triangle_mesh.h>
 #include <CGAL/Data_dependent_triangulation/parameterize_disk_mesh.h>
 #include <CGAL/Data_dependent_triangulation/remesh_in_parameter_domain.h>
 #include <CGAL/Data_dependent_triangulation/triangulate_parameterized_points.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -75,11 +76,14 @@ int main(int argc, char* argv[]) {
     return EXIT_FAILURE;
   }
 
-  // 3. Edge swaps while the absolute mean curvature drops.
+  // 3. Edge swaps while the absolute mean curvature drops, after the triangles of collinear
+  // samples (which no criterion can judge) are swapped away.
+  DDT::flip_degenerate_triangles(mesh);
   DDT::Discrete_curvature_criterion_3<Mesh> criterion(
       mesh, DDT::Discrete_curvature_cost::absolute_mean_curvature);
   const double before = criterion.global_cost();
-  const DDT::Flip_statistics swaps = DDT::optimize_triangle_mesh(mesh, criterion);
+  const DDT::Flip_statistics swaps =
+      DDT::optimize_triangle_mesh(mesh, criterion, DDT::parameters::avoid_border_chords(true));
   std::cout << "triangulation: " << mesh.number_of_faces() << " triangles, "
             << swaps.number_of_swaps << " swaps, mean curvature " << before << " -> "
             << criterion.global_cost() << "\n";

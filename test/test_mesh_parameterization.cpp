@@ -18,6 +18,8 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -405,6 +407,141 @@ TEST(Mesh_parameterization, nefertiti_every_method) {
     EXPECT_TRUE(std::isfinite(r.distortion.l2_stretch)) << what;
     EXPECT_GE(r.distortion.l2_stretch, 1.0) << what;
   }
+}
+
+// --- Square corners that separate the border chords (Floater's condition).
+
+// The sides of the loop of n positions cut at the sorted `corners`: whether p and q are both in
+// one closed side [c_k, c_k+1] (cyclic). Written from the definition, apart from the library's
+// count of corners inside the arcs.
+bool on_one_side(const std::array<std::size_t, 4>& corners, std::size_t n, std::size_t p,
+                 std::size_t q) {
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::size_t from = corners[k], length = (corners[(k + 1) % 4] + n - from) % n;
+    auto in_side = [&](std::size_t x) { return (x + n - from) % n <= length; };
+    if (in_side(p) && in_side(q))
+      return true;
+  }
+  return false;
+}
+
+TEST(Mesh_parameterization, square_corners_separate_every_chord_when_any_corners_can) {
+  typedef DDT::internal::Border_chord Chord;
+  Portable_rng rng(2026);
+  std::size_t solved = 0, unsolvable = 0, moved = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const std::size_t n = std::size_t(rng.integer(4, 11));
+    std::vector<double> arc(1, 0.);
+    for (std::size_t k = 0; k < n; ++k)
+      arc.push_back(arc.back() + rng.uniform(0.1, 1.));
+    // Random chords, half of them the third edges of ears (i, i + 2): five ears need five corners.
+    std::vector<Chord> chords;
+    const int count = rng.integer(0, 6);
+    for (int c = 0; c < count; ++c) {
+      const std::size_t i = std::size_t(rng.integer(0, int(n) - 1));
+      const std::size_t j =
+          rng.integer(0, 1) == 0 ? (i + 2) % n : std::size_t(rng.integer(0, int(n) - 1));
+      const std::size_t lo = (std::min)(i, j), hi = (std::max)(i, j);
+      if (lo + 1 < hi && !(lo == 0 && hi == n - 1)) // not a border edge
+        chords.emplace_back(lo, hi);
+    }
+    const std::array<std::size_t, 4> defaults{{0, n / 4, n / 2, (3 * n) / 4}}; // distinct: n >= 4
+    // Brute force over every set of four positions.
+    bool possible = false;
+    for (std::size_t a = 0; a < n && !possible; ++a)
+      for (std::size_t b = a + 1; b < n && !possible; ++b)
+        for (std::size_t c = b + 1; c < n && !possible; ++c)
+          for (std::size_t d = c + 1; d < n && !possible; ++d)
+            possible = std::none_of(chords.begin(), chords.end(), [&](const Chord& h) {
+              return on_one_side({{a, b, c, d}}, n, h.first, h.second);
+            });
+    const auto corners = DDT::internal::square_corners_separating_chords(arc, chords, defaults);
+    ASSERT_EQ(corners.has_value(), possible) << "trial " << trial;
+    if (!corners) {
+      ++unsolvable;
+      continue;
+    }
+    ++solved;
+    EXPECT_TRUE(std::is_sorted(corners->begin(), corners->end()));
+    EXPECT_EQ(std::set<std::size_t>(corners->begin(), corners->end()).size(), 4u);
+    for (const Chord& h : chords)
+      EXPECT_FALSE(on_one_side(*corners, n, h.first, h.second)) << "trial " << trial;
+    const bool defaults_separate = std::none_of(chords.begin(), chords.end(), [&](const Chord& h) {
+      return on_one_side(defaults, n, h.first, h.second);
+    });
+    if (defaults_separate)
+      EXPECT_EQ(*corners, defaults) << "trial " << trial; // nothing to move
+    else
+      ++moved;
+  }
+  // The trials cover all three outcomes.
+  EXPECT_GT(solved, 100u);
+  EXPECT_GT(unsolvable, 10u);
+  EXPECT_GT(moved, 100u);
+}
+
+// A planar disk of 16 border vertices on a circle around a centre, with an ear at b2 (chord
+// b1-b3). Every border vertex has the same angle sum, so CGAL's corners are b0, b4, b8, b12, and
+// b1, b2, b3 would lie on one side: the ear would be degenerate in uv. With
+// `separate_border_chords` the corners move so that the tip b2 is one.
+TEST(Mesh_parameterization, an_ear_on_a_side_moves_a_corner_to_its_tip_when_asked) {
+  Mesh m;
+  std::vector<Vertex> b;
+  for (int k = 0; k < 16; ++k)
+    b.push_back(m.add_vertex(Point_3(std::cos(k * M_PI / 8), std::sin(k * M_PI / 8), 0)));
+  const Vertex x = m.add_vertex(Point_3(0, 0, 0));
+  m.add_face(b[1], b[2], b[3]);
+  m.add_face(b[1], b[3], x);
+  for (int k = 3; k < 17; ++k)
+    if (k % 16 != 1)
+      m.add_face(b[k % 16], b[(k + 1) % 16], x);
+  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(m));
+  ASSERT_EQ(m.number_of_faces(), 16u);
+  for (auto method : {DDT::Mesh_parameterization_method::mean_value,
+                      DDT::Mesh_parameterization_method::tutte_barycentric,
+                      DDT::Mesh_parameterization_method::discrete_conformal}) {
+    Mesh copy = m;
+    UV_map uv = add_uv(copy);
+    const auto r = DDT::parameterize_disk_mesh(
+        copy, uv, method,
+        DDT::parameters::separate_border_chords(
+            true, DDT::parameters::parameter_domain_border(DDT::Parameter_domain_border::square)));
+    const char* what = DDT::choice_name(method);
+    ASSERT_EQ(r.status, DDT::Mesh_parameterization_status::success) << what << ": " << r.message;
+    EXPECT_EQ(r.chords_on_one_side, 1u) << what;
+    EXPECT_TRUE(r.corners_moved) << what;
+    EXPECT_EQ(r.distortion.flipped_triangles, 0u) << what;
+    const Point_2 tip = get(uv, b[2]);
+    EXPECT_TRUE((tip.x() == 0 || tip.x() == 1) && (tip.y() == 0 || tip.y() == 1))
+        << what << ": the tip is at " << tip;
+    // Every uv triangle counterclockwise, every border vertex on the square.
+    for (auto f : faces(copy)) {
+      const auto h = halfedge(f, copy);
+      EXPECT_EQ(CGAL::orientation(get(uv, source(h, copy)), get(uv, target(h, copy)),
+                                  get(uv, target(next(h, copy), copy))),
+                CGAL::LEFT_TURN)
+          << what;
+    }
+    for (int k = 0; k < 16; ++k) {
+      const Point_2 p = get(uv, b[k]);
+      EXPECT_TRUE(p.x() == 0 || p.x() == 1 || p.y() == 0 || p.y() == 1) << what << ", b" << k;
+    }
+  }
+  // By default CGAL's corners stay: the chord is counted, the ear is degenerate in uv.
+  Mesh copy = m;
+  UV_map uv = add_uv(copy);
+  auto r = DDT::parameterize_disk_mesh(
+      copy, uv, DDT::Mesh_parameterization_method::mean_value,
+      DDT::parameters::parameter_domain_border(DDT::Parameter_domain_border::square));
+  EXPECT_EQ(r.chords_on_one_side, 1u);
+  EXPECT_FALSE(r.corners_moved);
+  EXPECT_EQ(r.distortion.flipped_triangles, 1u);
+  // The circle border has no side: nothing to count or move.
+  r = DDT::parameterize_disk_mesh(copy, uv, DDT::Mesh_parameterization_method::mean_value,
+                                  DDT::parameters::separate_border_chords(true));
+  EXPECT_EQ(r.chords_on_one_side, 0u);
+  EXPECT_FALSE(r.corners_moved);
+  EXPECT_EQ(r.distortion.flipped_triangles, 0u);
 }
 
 // A planar mesh with irregular interior vertices and uv = (x, y): the lift is the identity.

@@ -4,13 +4,16 @@
 
 #include <CGAL/Data_dependent_triangulation/Discrete_curvature_criterion_3.h>
 #include <CGAL/Data_dependent_triangulation/flip_border_chords.h>
+#include <CGAL/Data_dependent_triangulation/flip_degenerate_triangles.h>
 #include <CGAL/Data_dependent_triangulation/internal/Duplicate_points.h>
 #include <CGAL/Data_dependent_triangulation/optimize_triangle_mesh.h>
 #include <CGAL/Data_dependent_triangulation/triangulate_parameterized_points.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/convex_hull_2.h>
 
 #include <gtest/gtest.h>
@@ -192,6 +195,139 @@ TEST(Point_cloud_triangulation, border_chords_are_swapped_away) {
   quad.add_face(p0, p1, p2);
   quad.add_face(p0, p2, p3);
   EXPECT_EQ(DDT::flip_border_chords(quad), 1u); // p0-p2 cannot go: p1-p3 is a chord too
+}
+
+// The hexagon of the test above, planar (z = 0), with its ear's tip b1 folded back over the face
+// across (b0, b2, x): at distance t from the chord's midpoint, at `fold` degrees from the outward
+// direction in the plane (0: a flat ear; 180: flat on the face across).
+Mesh hexagon_with_folded_ear(double t, double fold, std::vector<Mesh::Vertex_index>& b,
+                             Mesh::Vertex_index& x) {
+  Mesh mesh;
+  b.clear();
+  for (int k = 0; k < 6; ++k)
+    b.push_back(mesh.add_vertex(K::Point_3(std::cos(k * M_PI / 3), std::sin(k * M_PI / 3), 0)));
+  const K::Point_3 p0 = mesh.point(b[0]), p2 = mesh.point(b[2]);
+  const double mx = (p0.x() + p2.x()) / 2, my = (p0.y() + p2.y()) / 2, r = std::hypot(mx, my);
+  const double angle = fold * M_PI / 180;
+  mesh.point(b[1]) = K::Point_3(mx + t * std::cos(angle) * mx / r,
+                                my + t * std::cos(angle) * my / r, t * std::sin(angle));
+  x = mesh.add_vertex(K::Point_3(0, 0, 0));
+  mesh.add_face(b[0], b[1], b[2]);
+  mesh.add_face(b[0], b[2], x);
+  for (int k = 2; k < 6; ++k)
+    mesh.add_face(b[k], b[(k + 1) % 6], x);
+  return mesh;
+}
+
+K::Vector_3 face_normal(const Mesh& mesh, Mesh::Face_index f) {
+  const auto h = mesh.halfedge(f);
+  const K::Point_3 p = mesh.point(mesh.source(h)), q = mesh.point(mesh.target(h)),
+                   r = mesh.point(mesh.target(mesh.next(h)));
+  return CGAL::cross_product(q - p, r - p);
+}
+
+TEST(Point_cloud_triangulation, a_sliver_ear_folded_onto_its_neighbour_is_swapped_away) {
+  std::vector<Mesh::Vertex_index> b;
+  Mesh::Vertex_index x;
+  // Folded by 140 degrees (the ear's normal 140 degrees from its neighbour's, as measured on
+  // nefertiti.off): each new normal disagrees with the ear's, so the general test refuses; the
+  // swap is made since both agree with the face across and with each other.
+  Mesh mesh = hexagon_with_folded_ear(0.1, 140, b, x);
+  const K::Vector_3 up(0, 0, 1);
+  ASSERT_LT(face_normal(mesh, mesh.face(mesh.halfedge(b[0], b[1]))) * up, 0); // folded
+  EXPECT_EQ(DDT::flip_border_chords(mesh), 0u);
+  EXPECT_TRUE(CGAL::halfedge(b[1], x, mesh).second);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
+  for (Mesh::Face_index f : mesh.faces())
+    EXPECT_GT(face_normal(mesh, f) * up, 0) << "the fold is gone";
+
+  // Folded so far that the tip lies beyond the centre: one new face would be upside down.
+  Mesh far = hexagon_with_folded_ear(1.0, 170, b, x);
+  EXPECT_EQ(DDT::flip_border_chords(far), 1u);
+  EXPECT_FALSE(CGAL::halfedge(b[1], x, far).second);
+}
+
+// Collinear triples decided with exact rationals, apart from the library's filtered predicates.
+std::size_t collinear_faces(const Mesh& mesh) {
+  typedef CGAL::Exact_rational Q;
+  std::size_t count = 0;
+  for (Mesh::Face_index f : mesh.faces()) {
+    std::array<std::array<Q, 3>, 3> p;
+    int i = 0;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      p[i++] = {{Q(mesh.point(v).x()), Q(mesh.point(v).y()), Q(mesh.point(v).z())}};
+    std::array<Q, 3> u, w;
+    for (int c = 0; c < 3; ++c) {
+      u[c] = p[1][c] - p[0][c];
+      w[c] = p[2][c] - p[0][c];
+    }
+    const bool degenerate =
+        u[1] * w[2] == u[2] * w[1] && u[2] * w[0] == u[0] * w[2] && u[0] * w[1] == u[1] * w[0];
+    count += degenerate ? 1 : 0;
+  }
+  return count;
+}
+
+TEST(Point_cloud_triangulation, collinear_triangles_are_swapped_away) {
+  // The cap (a, b, c) with c in the middle of a-b, the face (b, a, d) across, and two faces on
+  // c's other side: c is an interior vertex.
+  Mesh mesh;
+  const auto a = mesh.add_vertex(K::Point_3(0, 0, 0)), b = mesh.add_vertex(K::Point_3(2, 0, 0)),
+             c = mesh.add_vertex(K::Point_3(1, 0, 0)), d = mesh.add_vertex(K::Point_3(1, -1, 0)),
+             e = mesh.add_vertex(K::Point_3(1, 1, 0.5));
+  mesh.add_face(a, b, c);
+  mesh.add_face(b, a, d);
+  mesh.add_face(a, c, e);
+  mesh.add_face(c, b, e);
+  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
+  ASSERT_EQ(collinear_faces(mesh), 1u);
+  Mesh border_cap = mesh;
+  const DDT::Degenerate_triangle_flips r = DDT::flip_degenerate_triangles(mesh);
+  EXPECT_EQ(r.flipped, 1u);
+  EXPECT_EQ(r.left, 0u);
+  EXPECT_EQ(collinear_faces(mesh), 0u);
+  EXPECT_TRUE(CGAL::halfedge(c, d, mesh).second);
+  EXPECT_FALSE(CGAL::halfedge(a, b, mesh).second);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
+  EXPECT_EQ(mesh.number_of_faces(), 4u);
+
+  // Without the face across, a-b is a border edge: nothing to swap with.
+  CGAL::Euler::remove_face(border_cap.halfedge(b, a), border_cap);
+  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(border_cap));
+  ASSERT_EQ(border_cap.number_of_faces(), 3u);
+  const DDT::Degenerate_triangle_flips left = DDT::flip_degenerate_triangles(border_cap);
+  EXPECT_EQ(left.flipped, 0u);
+  EXPECT_EQ(left.left, 1u);
+  EXPECT_EQ(collinear_faces(border_cap), 1u);
+}
+
+// Lifted Delaunay triangulations of a strongly jittered parameter grid onto the exact grid in
+// space: rows of collinear samples, many collinear triangles. Each swap removes one and makes
+// none: flipped + left is the number before, left the number after; nothing else changes.
+TEST(Point_cloud_triangulation, collinear_triangle_swaps_remove_one_each_and_make_none) {
+  std::size_t flipped = 0, left = 0;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    Portable_rng rng(seed);
+    std::vector<K::Point_3> points;
+    std::vector<K::Point_2> uv;
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 7; ++j) {
+        points.emplace_back(i, j, (i * j) % 3);
+        uv.emplace_back(i + rng.uniform(-0.45, 0.45), j + rng.uniform(-0.45, 0.45));
+      }
+    Mesh mesh;
+    ASSERT_EQ(DDT::triangulate_parameterized_points(points, uv, mesh).status, Status::success);
+    const std::size_t before = collinear_faces(mesh), faces = mesh.number_of_faces();
+    const DDT::Degenerate_triangle_flips r = DDT::flip_degenerate_triangles(mesh);
+    EXPECT_EQ(r.flipped + r.left, before) << "seed " << seed;
+    EXPECT_EQ(collinear_faces(mesh), r.left) << "seed " << seed;
+    EXPECT_EQ(mesh.number_of_faces(), faces);
+    EXPECT_EQ(mesh.number_of_vertices(), points.size());
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
+    flipped += r.flipped;
+    left += r.left;
+  }
+  EXPECT_GT(flipped, 10u); // the data exercise the swaps
 }
 
 // --- Scale work (issue 12): the memo of swap evaluations.

@@ -12,6 +12,7 @@
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/iterator.h>
 
 #include <gtest/gtest.h>
 
@@ -222,25 +223,47 @@ TEST_F(Reconstruct_cli, real_scan_reconstructs_to_a_disk_near_the_original_mesh)
   const auto r = report(path("report.json"));
   // The scan spans about 4 units; the smooth surface stays within a few percent of it.
   EXPECT_LT(r.get<double>("reference.surface_to_reference.rms"), 0.1);
+  // Mean value weights and a convex border: one-to-one (its one ear was a folded sliver, which
+  // used to be a degenerate uv triangle).
+  EXPECT_EQ(r.get<std::size_t>("mesh_parameterization.flipped_triangles"), 0u);
 }
 
-// A real patch (data/patch-01.off, found from the test data directory) whose triangulation of the
-// parameter points has two triangles with collinear vertices in space: the Clough-Tocher surface
-// and the energy criterion, which need proper triangles, are refused with status 2 (they were a
-// division by zero in exact arithmetic, SIGFPE); the default pipeline does not need them.
-TEST_F(Reconstruct_cli, degenerate_triangles_refuse_the_clough_tocher_surface_with_status_2) {
+// A real patch (data/patch-01.off, found from the test data directory) with straight rows of
+// samples along its border: the triangulation of its parameter points joins collinear samples
+// into triangles at two corners of the parameter domain (before they were swapped away, the
+// Clough-Tocher surface and the energy criterion refused them with status 2; before that they
+// were a division by zero in exact arithmetic, SIGFPE). The triangulation written has no
+// collinear triangle (checked on the input's samples, vertex i being sample i, exactly), and the
+// mesh parameterization folds none, with every surface and criterion.
+TEST_F(Reconstruct_cli, collinear_samples_of_a_real_scan_leave_no_degenerate_triangle) {
   const std::string patch = data("../../data/patch-01.off");
+  Mesh samples;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(patch, samples));
   for (const std::vector<std::string>& option :
-       {std::vector<std::string>{"--surface", "clough-tocher"},
+       {std::vector<std::string>{}, std::vector<std::string>{"--surface", "clough-tocher"},
         std::vector<std::string>{"--flips", "energy"}}) {
-    std::vector<std::string> args = {"reconstruct", "--input", patch};
+    std::vector<std::string> args = {"reconstruct",      "--input",        patch,
+                                     "--mesh-out",       path("mesh.off"), "--report",
+                                     path("report.json")};
     args.insert(args.end(), option.begin(), option.end());
+    const std::string what = option.empty() ? "defaults" : option[1];
     const Ddt_result run = ddt(args);
-    EXPECT_EQ(run.status, 2) << option[0] << ": " << run.err;
-    EXPECT_NE(run.err.find("triangles are degenerate (collinear samples)"), std::string::npos)
-        << run.err;
+    ASSERT_EQ(run.status, 0) << what << ": " << run.err;
+    Mesh mesh;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path("mesh.off"), mesh));
+    ASSERT_EQ(mesh.number_of_vertices(), samples.number_of_vertices());
+    std::size_t collinear = 0;
+    for (auto f : mesh.faces()) {
+      std::vector<Point_3> p;
+      for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+        p.push_back(samples.point(v)); // the input's own coordinates
+      collinear += CGAL::collinear(p[0], p[1], p[2]) ? 1 : 0;
+    }
+    EXPECT_EQ(collinear, 0u) << what;
+    const auto r = report(path("report.json"));
+    EXPECT_EQ(r.get<std::size_t>("triangulation.edge_swaps.degenerate_triangles_left"), 0u);
+    EXPECT_EQ(r.get<std::size_t>("mesh_parameterization.flipped_triangles"), 0u) << what;
   }
-  EXPECT_EQ(ddt({"reconstruct", "--input", patch}).status, 0);
 }
 
 // A point file may carry a header (any separator, extra columns noted), and .pts and .txt read as

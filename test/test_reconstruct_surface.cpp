@@ -172,6 +172,25 @@ template <class Choice> void expect_names_round_trip() {
   EXPECT_EQ(values.size(), DDT::choice_names(Choice()).size());
 }
 
+// A collinear triangle whose longest edge is on the border: no swap removes it, so the energy
+// swaps, which need proper triangles, are refused with the count in the message.
+TEST(Reconstruct_surface, a_collinear_triangle_on_the_border_refuses_the_energy_swaps) {
+  DDT::Surface_reconstruction<K> r;
+  auto& mesh = r.triangulation;
+  const auto a = mesh.add_vertex(Point_3(0, 0, 0)), b = mesh.add_vertex(Point_3(2, 0, 0)),
+             c = mesh.add_vertex(Point_3(1, 0, 0)), e = mesh.add_vertex(Point_3(1, 1, 0.5));
+  mesh.add_face(a, b, c); // c between a and b, a-b on the border
+  mesh.add_face(a, c, e);
+  mesh.add_face(c, b, e);
+  DDT::Surface_reconstruction_options o;
+  o.swaps = DDT::Reconstruction_swaps::thin_plate_energy;
+  EXPECT_FALSE(DDT::internal::edge_swap_stage<CGAL::Sequential_tag>(o, r));
+  EXPECT_EQ(r.status, Status::degenerate_triangles);
+  EXPECT_EQ(r.degenerate_triangles.left, 1u);
+  EXPECT_EQ(r.degenerate_triangles.flipped, 0u);
+  EXPECT_NE(r.message.find("1 of 3 triangles are degenerate"), std::string::npos) << r.message;
+}
+
 TEST(Reconstruct_surface, choice_names_round_trip) {
   expect_names_round_trip<DDT::Reconstruction_swaps>();
   expect_names_round_trip<DDT::Reconstructed_surface>();

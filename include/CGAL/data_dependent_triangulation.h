@@ -38,6 +38,7 @@
 #include <CGAL/Data_dependent_triangulation/exhaustive_optimal_triangulation_2.h>
 #include <CGAL/Data_dependent_triangulation/fit_bspline_surface.h>
 #include <CGAL/Data_dependent_triangulation/flip_border_chords.h>
+#include <CGAL/Data_dependent_triangulation/flip_degenerate_triangles.h>
 #include <CGAL/Data_dependent_triangulation/insert_with_swap_legalization_2.h>
 #include <CGAL/Data_dependent_triangulation/meshless_parameterization.h>
 #include <CGAL/Data_dependent_triangulation/optimize_triangle_mesh.h>

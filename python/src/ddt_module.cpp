@@ -239,6 +239,8 @@ py::dict triangulation_report(const Reconstruction& r,
   swaps["criterion"] = DDT::choice_name(o.swaps);
   swaps["cost_before"] = r.cost_before_swaps;
   swaps["cost_after"] = r.cost_after_swaps;
+  swaps["degenerate_triangles_flipped"] = r.degenerate_triangles.flipped;
+  swaps["degenerate_triangles_left"] = r.degenerate_triangles.left;
   swaps["border_chords_left"] = r.border_chords_left;
   swaps["min_angle_deg_before"] = r.min_angle_before_swaps;
   swaps["min_angle_deg_after"] = r.min_angle_after_swaps;
@@ -260,6 +262,7 @@ py::dict parameterization_report(const Reconstruction& r,
   parameterization["max_area_distortion"] = distortion.max_area_distortion;
   parameterization["l2_stretch"] = distortion.l2_stretch;
   parameterization["flipped_triangles"] = distortion.flipped_triangles;
+  parameterization["chords_on_one_side"] = r.parameterization.chords_on_one_side;
   return parameterization;
 }
 

@@ -357,9 +357,6 @@ void warn_after(DDT::Reconstruction_stage stage, const Reconstruction& r) {
               << r.meshless.number_of_local_triangles
               << " local triangles: is the noise comparable to the sample spacing? (smooth or "
                  "thin out the samples, or raise --neighbours)\n";
-  if (stage == DDT::Reconstruction_stage::edge_swaps && r.border_chords_left > 0)
-    std::cerr << "warning: " << r.border_chords_left
-              << " interior edges join two border samples and cannot be swapped\n";
   // Not fatal: the remesh still lifts through the uv triangles; the report says how many fold.
   if (stage == DDT::Reconstruction_stage::mesh_parameterization &&
       r.parameterization.status == DDT::Mesh_parameterization_status::flipped_triangles)
@@ -440,7 +437,9 @@ Json_object triangulation_json(const Reconstruct_options& o, const Reconstructio
         .add("cost_before", r.cost_before_swaps)
         .add("cost_after", r.cost_after_swaps)
         .add("invalid_candidates", r.swaps.number_of_invalid_candidates);
-  swaps.add("border_chords_left", r.border_chords_left)
+  swaps.add("degenerate_triangles_flipped", r.degenerate_triangles.flipped)
+      .add("degenerate_triangles_left", r.degenerate_triangles.left)
+      .add("border_chords_left", r.border_chords_left)
       .add("min_angle_deg_before", r.min_angle_before_swaps)
       .add("min_angle_deg_after", r.min_angle_after_swaps);
   return Json_object()
@@ -459,7 +458,8 @@ Json_object parameterization_json(const Reconstruct_options& o, const Reconstruc
       .add("mean_area_distortion", distortion.mean_area_distortion)
       .add("max_area_distortion", distortion.max_area_distortion)
       .add("l2_stretch", distortion.l2_stretch)
-      .add("flipped_triangles", distortion.flipped_triangles);
+      .add("flipped_triangles", distortion.flipped_triangles)
+      .add("chords_on_one_side", r.parameterization.chords_on_one_side);
 }
 
 Json_object remesh_json(const Reconstruct_options& o, const Reconstruction& r) {

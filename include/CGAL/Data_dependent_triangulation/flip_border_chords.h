@@ -33,7 +33,11 @@ puts ears on a side.
 The chord `(a, b)` of the faces `(a, b, c)` and `(b, a, d)` is swapped to `(c, d)` when `c` and
 `d` are not both on the border, the edge `(c, d)` does not exist, neither new triangle is
 degenerate and the orientation is kept (each new normal has a positive dot product with each old
-normal), all decided exactly (filtered, as in `optimize_triangle_mesh()`). Each swap replaces a
+normal), all decided exactly (filtered, as in `optimize_triangle_mesh()`). When `(a, b, c)` is an
+ear (its edges at `c` are border edges), the ear's own normal is not asked: the new normals need
+only agree with that of `(b, a, d)` and with each other. A sliver ear folded onto its neighbour
+(measured on nefertiti.off: an angle of 172 degrees at the tip, normals 140 degrees apart) is
+then swapped away, which removes the fold. Each swap replaces a
 chord by an edge with an interior vertex, so the number of chords drops and the function
 terminates after at most that many swaps.
 
@@ -60,6 +64,13 @@ std::size_t flip_border_chords(TriangleMesh& mesh,
   };
   const internal::Exact_collinear_3<Kernel> collinear;
   const internal::Filtered_mesh_test<Kernel, internal::Keeps_orientation> keeps_orientation;
+  const internal::Filtered_mesh_test<Kernel, internal::Ear_swap_keeps_neighbour_orientation>
+      ear_swap_keeps_orientation;
+  // Whether the third vertex of the face of h (a -> b) is the tip of an ear: the face's two other
+  // edges are border edges.
+  auto is_ear = [&](halfedge_descriptor h) {
+    return is_border_edge(next(h, mesh), mesh) && is_border_edge(prev(h, mesh), mesh);
+  };
 
   std::size_t left = 0;
   for (bool swapped = true; swapped;) {
@@ -77,9 +88,13 @@ std::size_t flip_border_chords(TriangleMesh& mesh,
       const auto c = target(next(h, mesh), mesh), d = target(next(opposite(h, mesh), mesh), mesh);
       const auto pa = get(vpm, a), pb = get(vpm, b), pc = get(vpm, c), pd = get(vpm, d);
       // h is (a, b) in the face (a, b, c): the faces are (a, b, c) and (b, a, d)
+      const bool orientation_kept =
+          keeps_orientation(pa, pb, pc, pd) ||
+          (is_ear(h) && ear_swap_keeps_orientation(pa, pb, pc, pd)) ||
+          (is_ear(opposite(h, mesh)) && ear_swap_keeps_orientation(pb, pa, pd, pc));
       const bool valid = c != d && !(on_border(c) && on_border(d)) &&
                          !halfedge(c, d, mesh).second && !collinear(pa, pd, pc) &&
-                         !collinear(pb, pc, pd) && keeps_orientation(pa, pb, pc, pd);
+                         !collinear(pb, pc, pd) && orientation_kept;
       if (!valid) {
         ++left;
         continue;

@@ -32,6 +32,7 @@ following hold, each decided exactly (the kernel's predicates when they are exac
 Epick's, or an interval stage with an exact rational fallback):
 - it is not constrained (`edge_is_constrained_map`) and `c != d`;
 - the edge `(c, d)` does not exist yet (the mesh stays a combinatorial surface);
+- with `avoid_border_chords`, `c` and `d` are not both border vertices;
 - neither new triangle `(a, d, c)`, `(b, c, d)` is degenerate (collinear points);
 - the surface keeps its orientation (no fold): each new normal has a positive dot product with
   each old normal;
@@ -83,6 +84,11 @@ statistics, fewer evaluations; 40 bytes per halfedge).
       `Data_dependent_triangulation::parameters::maximum_normal_angle()`}
     \cgalParamDefault{180 (no limit)}
   \cgalParamNEnd
+  \cgalParamNBegin{avoid_border_chords}
+    \cgalParamDescription{when `true`, no swap creates an edge between two border vertices, set by
+      `Data_dependent_triangulation::parameters::avoid_border_chords()`}
+    \cgalParamDefault{`false`}
+  \cgalParamNEnd
   \cgalParamNBegin{flip_order}
     \cgalParamDescription{as for `optimize_triangulation_2()`}
   \cgalParamNEnd
@@ -115,11 +121,13 @@ optimize_triangle_mesh(TriangleMesh& mesh, SwapCriterion& criterion,
       choose_parameter<No_constraint>(get_parameter(np, CGAL::internal_np::edge_is_constrained));
   const double angle =
       choose_parameter(get_parameter(np, internal_np::maximum_normal_angle_t()), 180.);
+  const bool avoid_chords =
+      choose_parameter(get_parameter(np, internal_np::avoid_border_chords_t()), false);
   typedef internal::Face_graph_swap_adaptor<TriangleMesh, Kernel, std::decay_t<decltype(vpm)>,
                                             std::decay_t<decltype(vim)>,
                                             std::decay_t<decltype(ecm)>>
       Adaptor;
-  Adaptor adaptor(mesh, vpm, vim, ecm, angle);
+  Adaptor adaptor(mesh, vpm, vim, ecm, angle, avoid_chords);
   if (internal::evaluation_reads_only_configuration(criterion)) {
     // Unchanged quadrilaterals are answered from a memo of their last evaluation: the same
     // decisions, at a fraction of the evaluations.

@@ -17,6 +17,7 @@
 #include <CGAL/Data_dependent_triangulation/Choice_names.h>
 #include <CGAL/Data_dependent_triangulation/internal/Mesh_parameterization_helpers.h>
 #include <CGAL/Data_dependent_triangulation/internal/Nested_dissection_lu.h>
+#include <CGAL/Data_dependent_triangulation/internal/Square_border_corners.h>
 #include <CGAL/Data_dependent_triangulation/parameters.h>
 
 #include <CGAL/Eigen_solver_traits.h>
@@ -170,11 +171,25 @@ struct Mesh_parameterization_result {
   /// Distortion of the uv map written (only when a uv map was written: `success` or
   /// `flipped_triangles`).
   Mesh_parameterization_distortion distortion;
+  /// Fixed-border methods on the square: the border chords (interior edges between two border
+  /// vertices) that CGAL's corners put on one side of the square, making their triangles
+  /// degenerate unless the corners move (see `parameterize_disk_mesh()`); 0 otherwise.
+  std::size_t chords_on_one_side = 0;
+  /// Whether the corners were moved so that no chord is on one side.
+  bool corners_moved = false;
 };
 
-namespace internal_np {} // namespace internal_np
+namespace internal_np {
+struct separate_border_chords_t {};
+} // namespace internal_np
 
-namespace parameters {} // namespace parameters
+namespace parameters {
+/// \ingroup PkgDataDependentTriangulationPipeline
+/// Named parameter of `parameterize_disk_mesh()`: when `true` (default `false`), the corners of the
+/// square border move when CGAL's would put both ends of a border chord on one side (see there).
+/// `separate_border_chords(b, more)` puts it in front of the parameter chain `more`.
+CGAL_DDT_PACKAGE_PARAMETER(separate_border_chords, bool)
+} // namespace parameters
 
 namespace internal {
 
@@ -424,33 +439,36 @@ typedef std::conditional_t<nested_dissection_lu_available, Nested_dissection_sol
                            Factorize_once_solver_traits>
     Fixed_border_solver_traits;
 
-// Runs one CGAL parameterizer on a mesh whose internal vertex_point map holds the points.
+// Runs one CGAL parameterizer on a mesh whose internal vertex_point map holds the points; the
+// fixed-border methods map the border with `border`.
 template <class Border, class TriangleMesh, class Halfedge, class UVMap>
 SMP::Error_code run_cgal_parameterizer(TriangleMesh& mesh, Halfedge bhd, UVMap uv,
-                                       Mesh_parameterization_method method,
-                                       unsigned int iterations) {
+                                       Mesh_parameterization_method method, unsigned int iterations,
+                                       const Border& border = Border()) {
   switch (method) {
   case Mesh_parameterization_method::tutte_barycentric:
-    return SMP::parameterize(mesh,
-                             SMP::Barycentric_mapping_parameterizer_3<TriangleMesh, Border,
-                                                                      Fixed_border_solver_traits>(),
-                             bhd, uv);
+    return SMP::parameterize(
+        mesh,
+        SMP::Barycentric_mapping_parameterizer_3<TriangleMesh, Border, Fixed_border_solver_traits>(
+            border),
+        bhd, uv);
   case Mesh_parameterization_method::mean_value:
     return SMP::parameterize(
         mesh,
         SMP::Mean_value_coordinates_parameterizer_3<TriangleMesh, Border,
-                                                    Fixed_border_solver_traits>(),
+                                                    Fixed_border_solver_traits>(border),
         bhd, uv);
   case Mesh_parameterization_method::discrete_conformal:
     return SMP::parameterize(
         mesh,
         SMP::Discrete_conformal_map_parameterizer_3<TriangleMesh, Border,
-                                                    Fixed_border_solver_traits>(),
+                                                    Fixed_border_solver_traits>(border),
         bhd, uv);
   case Mesh_parameterization_method::discrete_authalic:
     return SMP::parameterize(
         mesh,
-        SMP::Discrete_authalic_parameterizer_3<TriangleMesh, Border, Fixed_border_solver_traits>(),
+        SMP::Discrete_authalic_parameterizer_3<TriangleMesh, Border, Fixed_border_solver_traits>(
+            border),
         bhd, uv);
   case Mesh_parameterization_method::lscm:
     return SMP::parameterize(mesh, SMP::LSCM_parameterizer_3<TriangleMesh>(), bhd, uv);
@@ -464,7 +482,7 @@ SMP::Error_code run_cgal_parameterizer(TriangleMesh& mesh, Halfedge bhd, UVMap u
     // Not copyable, so not through SMP::parameterize(). CGAL 5.5 hard-codes a debug trace of
     // every iteration to std::cout (DEBUG_L0 1): silence it for the call.
     SMP::Iterative_authalic_parameterizer_3<TriangleMesh, Border, Iterative_authalic_solver_traits>
-        authalic;
+        authalic(border);
     Silence_standard_output silence;
     return authalic.parameterize(mesh, bhd, uv, iterations);
   }
@@ -472,9 +490,107 @@ SMP::Error_code run_cgal_parameterizer(TriangleMesh& mesh, Halfedge bhd, UVMap u
   return SMP::ERROR_WRONG_PARAMETER;
 }
 
+// Whether two points of the unit square's boundary lie on one side of it.
+template <class Point_2> bool on_one_side_of_unit_square(const Point_2& p, const Point_2& q) {
+  return (p.x() == q.x() && (p.x() == 0 || p.x() == 1)) ||
+         (p.y() == q.y() && (p.y() == 0 || p.y() == 1));
+}
+
+// After a fixed-border parameterization onto the square with CGAL's corners: counts the border
+// chords with both ends on one side (their triangles are degenerate in uv); with `move`,
+// parameterizes again with corners that separate every chord, if there are such corners among the
+// candidates of `square_corners_separating_chords()` (Floater's condition for a one-to-one map;
+// see internal/Square_border_corners.h).
+template <class TriangleMesh, class Halfedge, class UVMap>
+SMP::Error_code separate_chords_on_square(TriangleMesh& mesh, Halfedge bhd, UVMap uv,
+                                          Mesh_parameterization_method method,
+                                          unsigned int iterations, bool move,
+                                          Mesh_parameterization_result& result) {
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  const auto vpm = get(CGAL::vertex_point, mesh);
+  const std::size_t none = std::numeric_limits<std::size_t>::max();
+  auto position = get(CGAL::dynamic_vertex_property_t<std::size_t>(), mesh);
+  for (vertex_descriptor v : vertices(mesh))
+    put(position, v, none);
+  std::vector<vertex_descriptor> loop;
+  std::vector<double> arc(1, 0.);
+  std::array<std::size_t, 4> corners{};
+  std::size_t number_of_corners = 0;
+  for (Halfedge h : halfedges_around_face(bhd, mesh)) {
+    const vertex_descriptor v = source(h, mesh);
+    const auto p = get(uv, v);
+    if ((p.x() == 0 || p.x() == 1) && (p.y() == 0 || p.y() == 1) && number_of_corners < 4)
+      corners[number_of_corners++] = loop.size();
+    put(position, v, loop.size());
+    loop.push_back(v);
+    arc.push_back(arc.back() + std::sqrt(CGAL::to_double(CGAL::squared_distance(
+                                   get(vpm, v), get(vpm, target(h, mesh))))));
+  }
+  std::vector<Border_chord> chords;
+  for (auto e : edges(mesh)) {
+    const Halfedge h = halfedge(e, mesh);
+    const std::size_t i = get(position, source(h, mesh)), j = get(position, target(h, mesh));
+    if (is_border_edge(h, mesh) || i == none || j == none)
+      continue;
+    chords.emplace_back((std::min)(i, j), (std::max)(i, j));
+    if (on_one_side_of_unit_square(get(uv, loop[i]), get(uv, loop[j])))
+      ++result.chords_on_one_side;
+  }
+  if (!move || result.chords_on_one_side == 0 || number_of_corners != 4)
+    return SMP::OK;
+  const auto moved = square_corners_separating_chords(arc, chords, corners);
+  if (!moved)
+    return SMP::OK;
+  result.corners_moved = true;
+  const SMP::Square_border_arc_length_parameterizer_3<TriangleMesh> border(
+      loop[(*moved)[0]], loop[(*moved)[1]], loop[(*moved)[2]], loop[(*moved)[3]]);
+  return run_cgal_parameterizer(mesh, bhd, uv, method, iterations, border);
+}
+
 inline bool has_fixed_border(Mesh_parameterization_method method) {
   return method != Mesh_parameterization_method::lscm &&
          method != Mesh_parameterization_method::arap;
+}
+
+// Orientation: CGAL's square border runs counterclockwise in uv along the (clockwise) border
+// cycle, so it mirrors the mesh; makes the uv triangles counterclockwise for the mesh's face
+// orientation. Then the free-border maps are scaled uniformly into [0,1]^2.
+template <class TriangleMesh, class UVMap>
+void orient_and_normalize_uv(const TriangleMesh& mesh, UVMap uv_map, bool fixed_border) {
+  typedef typename boost::property_traits<UVMap>::value_type Point_2;
+  double signed_area = 0, umin = std::numeric_limits<double>::infinity(), vmin = umin;
+  double umax = -umin, vmax = -umin;
+  for (auto f : faces(mesh)) {
+    const auto h = halfedge(f, mesh);
+    const Point_2 a = get(uv_map, source(h, mesh)), b = get(uv_map, target(h, mesh)),
+                  c = get(uv_map, target(next(h, mesh), mesh));
+    signed_area += signed_area_2(a, b, c);
+  }
+  for (auto v : vertices(mesh)) {
+    const Point_2 p = get(uv_map, v);
+    umin = (std::min)(umin, CGAL::to_double(p.x()));
+    umax = (std::max)(umax, CGAL::to_double(p.x()));
+    vmin = (std::min)(vmin, CGAL::to_double(p.y()));
+    vmax = (std::max)(vmax, CGAL::to_double(p.y()));
+  }
+  const bool mirror = signed_area < 0;
+  if (fixed_border) {
+    // The domain is already the unit square or its inscribed circle: only mirror (v -> 1 - v).
+    if (mirror)
+      for (auto v : vertices(mesh)) {
+        const Point_2 p = get(uv_map, v);
+        put(uv_map, v, Point_2(p.x(), 1 - p.y()));
+      }
+  } else {
+    const double extent = (std::max)(umax - umin, vmax - vmin);
+    const double scale = extent > 0 ? 1 / extent : 1;
+    for (auto v : vertices(mesh)) {
+      const Point_2 p = get(uv_map, v);
+      const double u = (CGAL::to_double(p.x()) - umin) * scale;
+      const double w = (CGAL::to_double(p.y()) - vmin) * scale;
+      put(uv_map, v, Point_2(u, mirror ? (vmax - vmin) * scale - w : w));
+    }
+  }
 }
 
 // The whole algorithm on a mesh with internal points; `vpm` is that internal map.
@@ -482,10 +598,9 @@ template <class TriangleMesh, class UVMap, class VertexPointMap>
 Mesh_parameterization_result
 parameterize_disk_mesh_impl(TriangleMesh& mesh, UVMap uv_map, VertexPointMap vpm,
                             Mesh_parameterization_method method, Parameter_domain_border border,
-                            unsigned int iterations) {
+                            unsigned int iterations, bool separate_chords) {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
-  typedef typename boost::property_traits<UVMap>::value_type Point_2;
 
   Mesh_parameterization_result result;
   const Disk_topology topology = compute_disk_topology(mesh);
@@ -534,9 +649,13 @@ parameterize_disk_mesh_impl(TriangleMesh& mesh, UVMap uv_map, VertexPointMap vpm
   if (!has_fixed_border(method) || border == Parameter_domain_border::circle)
     code = run_cgal_parameterizer<SMP::Circular_border_arc_length_parameterizer_3<TriangleMesh>>(
         mesh, bhd, uv_map, method, iterations);
-  else
+  else {
     code = run_cgal_parameterizer<SMP::Square_border_arc_length_parameterizer_3<TriangleMesh>>(
         mesh, bhd, uv_map, method, iterations);
+    if (code == SMP::OK)
+      code =
+          separate_chords_on_square(mesh, bhd, uv_map, method, iterations, separate_chords, result);
+  }
   if (writes_debug_file)
     std::remove(debug_file);
   if (code != SMP::OK) {
@@ -546,43 +665,7 @@ parameterize_disk_mesh_impl(TriangleMesh& mesh, UVMap uv_map, VertexPointMap vpm
     return result;
   }
 
-  // Orientation: CGAL's square border runs counterclockwise in uv along the (clockwise) border
-  // cycle, so it mirrors the mesh; make the uv triangles counterclockwise for the mesh's face
-  // orientation. Then the free-border methods are scaled uniformly into [0,1]^2.
-  double signed_area = 0, umin = std::numeric_limits<double>::infinity(), vmin = umin;
-  double umax = -umin, vmax = -umin;
-  for (auto f : faces(mesh)) {
-    const auto h = halfedge(f, mesh);
-    const Point_2 a = get(uv_map, source(h, mesh)), b = get(uv_map, target(h, mesh)),
-                  c = get(uv_map, target(next(h, mesh), mesh));
-    signed_area += signed_area_2(a, b, c);
-  }
-  for (auto v : vertices(mesh)) {
-    const Point_2 p = get(uv_map, v);
-    umin = (std::min)(umin, CGAL::to_double(p.x()));
-    umax = (std::max)(umax, CGAL::to_double(p.x()));
-    vmin = (std::min)(vmin, CGAL::to_double(p.y()));
-    vmax = (std::max)(vmax, CGAL::to_double(p.y()));
-  }
-  const bool mirror = signed_area < 0;
-  if (has_fixed_border(method)) {
-    // The domain is already the unit square or its inscribed circle: only mirror (v -> 1 - v).
-    if (mirror)
-      for (auto v : vertices(mesh)) {
-        const Point_2 p = get(uv_map, v);
-        put(uv_map, v, Point_2(p.x(), 1 - p.y()));
-      }
-  } else {
-    const double extent = (std::max)(umax - umin, vmax - vmin);
-    const double scale = extent > 0 ? 1 / extent : 1;
-    for (auto v : vertices(mesh)) {
-      const Point_2 p = get(uv_map, v);
-      const double u = (CGAL::to_double(p.x()) - umin) * scale;
-      const double w = (CGAL::to_double(p.y()) - vmin) * scale;
-      put(uv_map, v, Point_2(u, mirror ? (vmax - vmin) * scale - w : w));
-    }
-  }
-
+  orient_and_normalize_uv(mesh, uv_map, has_fixed_border(method));
   result.distortion = parameterization_distortion(mesh, uv_map, vpm);
   if (result.distortion.flipped_triangles != 0) {
     result.status = Mesh_parameterization_status::flipped_triangles;
@@ -681,7 +764,19 @@ The result is normalised: the fixed-border methods map the border by arc length 
 square's boundary (exactly [0,1]^2: CGAL's `Square_border_arc_length_parameterizer_3`) or onto the
 circle of centre (1/2, 1/2) and radius 1/2; the first square corner is the border vertex with the
 smallest sum of incident face angles (ties: first in `vertices(mesh)` order), the three others are
-CGAL's choice (closest to a quarter, a half and three quarters of the border length). LSCM and
+CGAL's choice (closest to a quarter, a half and three quarters of the border length). When these
+corners put both ends of a border chord (an interior edge between two border vertices, such as the
+third edge of an ear) on one side of the square, its triangles are degenerate in uv
+(`chords_on_one_side` in the result counts such chords). With `separate_border_chords(true)` the
+parameterization is then computed again with four corners that put the ends of every chord on
+different sides (Floater's condition for a one-to-one map, M. S. Floater, Math. Comp. 72, 2003):
+the set closest in arc length to CGAL's corners among the corners and the inner border vertices
+next to the chords' ends (the tip of an ear becomes a corner; `corners_moved` in the result). If
+no such set exists, the first map is kept and its flipped triangles are reported. The option is
+off by default: a corner far from CGAL's choice distorts the whole map (measured in
+`ddt reconstruct` on 32000 samples of a wavy height field: one ear in the middle of a side, mean
+angle distortion 3.0 -> 5.3 degrees, rms error of the smooth surface 2.5 times larger), while the
+degenerate triangle only spoils its own corner of the map. LSCM and
 ARAP (two pinned vertices) are translated and scaled uniformly so that their bounding box touches
 [0,1]^2 with its longer side. When the uv triangles come out clockwise for the mesh's face
 orientation (CGAL's square border), v is mirrored (v -> 1 - v for the fixed borders), so on
@@ -711,6 +806,7 @@ always uses the latter, LSCM and ARAP CGAL's own solvers.
 \param np optional named parameters:
   - `parameters::parameter_domain_border(Parameter_domain_border)`: default `circle`; ignored by
     `lscm` and `arap`;
+  - `parameters::separate_border_chords(bool)`: default `false`; see above;
   - `CGAL::parameters::number_of_iterations(n)`: iterations of `arap` (default 50) and
     `iterative_authalic` (default 15);
   - `CGAL::parameters::vertex_point_map(vpm)`: default `get(vertex_point, mesh)`.
@@ -737,13 +833,16 @@ parameterize_disk_mesh(TriangleMesh& mesh, UVMap uv_map, Mesh_parameterization_m
   const unsigned int default_iterations = method == Mesh_parameterization_method::arap ? 50u : 15u;
   const unsigned int iterations = static_cast<unsigned int>(choose_parameter(
       get_parameter(np, CGAL::internal_np::number_of_iterations), default_iterations));
+  const bool separate_chords =
+      choose_parameter(get_parameter(np, internal_np::separate_border_chords_t()), false);
 
   if constexpr (CGAL::parameters::is_default_parameter<NamedParameters,
                                                        CGAL::internal_np::vertex_point_t>::value) {
     const auto vpm = get(CGAL::vertex_point, mesh);
     const internal::Scoped_power_of_two_scaling<TriangleMesh, decltype(vpm)> scaling(
         mesh, vpm, internal::bounding_box_exponent(mesh, vpm));
-    return internal::parameterize_disk_mesh_impl(mesh, uv_map, vpm, method, border, iterations);
+    return internal::parameterize_disk_mesh_impl(mesh, uv_map, vpm, method, border, iterations,
+                                                 separate_chords);
   } else {
     // CGAL's parameterizers read get(vertex_point, mesh): parameterize a copy carrying the points.
     const auto vpm = get_parameter(np, CGAL::internal_np::vertex_point);
@@ -761,7 +860,7 @@ parameterize_disk_mesh(TriangleMesh& mesh, UVMap uv_map, Mesh_parameterization_m
                            -internal::bounding_box_exponent(copy, copy.points()));
     auto copy_uv = copy.template add_property_map<copy_vertex, Point_2>("v:ddt_uv").first;
     Mesh_parameterization_result result = internal::parameterize_disk_mesh_impl(
-        copy, copy_uv, copy.points(), method, border, iterations);
+        copy, copy_uv, copy.points(), method, border, iterations, separate_chords);
     if (result.status == Mesh_parameterization_status::success ||
         result.status == Mesh_parameterization_status::flipped_triangles)
       for (const auto& pair : vertex_pairs)

@@ -100,6 +100,7 @@ struct parameter_domain_border_t {};
 struct extrapolation_t {};
 struct flip_order_t {};
 struct maximum_normal_angle_t {};
+struct avoid_border_chords_t {};
 } // namespace internal_np
 
 namespace parameters {
@@ -122,6 +123,14 @@ CGAL_DDT_PACKAGE_PARAMETER(flip_order, Flip_order)
 /// which the surface bends more are sharp features, never removed nor created.
 /// `maximum_normal_angle(degrees, more)` puts it in front of the parameter chain `more`.
 CGAL_DDT_PACKAGE_PARAMETER(maximum_normal_angle, double)
+
+/// \ingroup PkgDataDependentTriangulationFlipper
+/// Named parameter of the mesh flipper: when `true`, a swap is made only if its new edge does not
+/// join two border vertices (default `false`). Such a chord makes its triangles degenerate when
+/// both ends land on one straight side of a fixed-border parameterization (see
+/// `flip_border_chords()`), and the ear it closes can rarely be swapped back.
+/// `avoid_border_chords(b, more)` puts it in front of the parameter chain `more`.
+CGAL_DDT_PACKAGE_PARAMETER(avoid_border_chords, bool)
 
 /// \ingroup PkgDataDependentTriangulationRef
 /// Named parameter: a number of nearest neighbours, the number NQ of the least-squares fits of

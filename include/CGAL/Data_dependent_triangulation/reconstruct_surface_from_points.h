@@ -11,20 +11,21 @@
 #include <CGAL/Data_dependent_triangulation/Discrete_curvature_criterion_3.h>
 #include <CGAL/Data_dependent_triangulation/Flip_statistics.h>
 #include <CGAL/Data_dependent_triangulation/Surface_reconstruction_options.h>
-#include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_3.h>
-#include <CGAL/Data_dependent_triangulation/vertex_tangent_projectors.h>
-#include <CGAL/Kernel_traits.h>
-#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/Data_dependent_triangulation/Tensor_product_bspline_surface_3.h>
+#include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_3.h>
 #include <CGAL/Data_dependent_triangulation/fit_bspline_surface.h>
 #include <CGAL/Data_dependent_triangulation/flip_border_chords.h>
+#include <CGAL/Data_dependent_triangulation/flip_degenerate_triangles.h>
 #include <CGAL/Data_dependent_triangulation/meshless_parameterization.h>
 #include <CGAL/Data_dependent_triangulation/optimize_triangle_mesh.h>
 #include <CGAL/Data_dependent_triangulation/parameterize_disk_mesh.h>
 #include <CGAL/Data_dependent_triangulation/remesh_in_parameter_domain.h>
-#include <CGAL/tags.h>
 #include <CGAL/Data_dependent_triangulation/triangulate_parameterized_points.h>
+#include <CGAL/Data_dependent_triangulation/vertex_tangent_projectors.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/tags.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -46,7 +47,8 @@ namespace Data_dependent_triangulation {
 enum class Reconstruction_stage {
   meshless_parameterization, ///< (1) `meshless_parameterize()`
   triangulation,             ///< (2) `triangulate_parameterized_points()`
-  edge_swaps,                ///< (3) `optimize_triangle_mesh()`, then `flip_border_chords()`
+  edge_swaps,                ///< (3) `flip_degenerate_triangles()`, `optimize_triangle_mesh()`,
+                             ///< `flip_border_chords()`
   mesh_parameterization,     ///< (4) `parameterize_disk_mesh()`
   remeshing,                 ///< (5) `remesh_in_parameter_domain()`
   smooth_surface,            ///< (6) the B-spline or Clough-Tocher surface, sampled
@@ -149,6 +151,8 @@ template <class Kernel> struct Surface_reconstruction {
   double cost_before_swaps = std::numeric_limits<double>::quiet_NaN(); ///< the global cost
   double cost_after_swaps = std::numeric_limits<double>::quiet_NaN();  ///< the global cost
   std::size_t border_chords_left = 0; ///< returned by `flip_border_chords()`
+  /// what `flip_degenerate_triangles()` did before the swaps
+  Degenerate_triangle_flips degenerate_triangles;
   /// @}
 
   /// \name (4) Mesh parameterization
@@ -336,6 +340,8 @@ template <class ConcurrencyTag, class Kernel>
 bool edge_swap_stage(const Surface_reconstruction_options& o, Surface_reconstruction<Kernel>& r) {
   typedef typename Surface_reconstruction<Kernel>::Mesh Mesh;
   Mesh& mesh = r.triangulation;
+  // Collinear samples make triangles that no criterion can judge: swap them away first.
+  r.degenerate_triangles = flip_degenerate_triangles(mesh);
   if (o.swaps == Reconstruction_swaps::thin_plate_energy) {
     if (has_degenerate_triangles(mesh, r.message)) {
       r.status = Surface_reconstruction_status::degenerate_triangles;
@@ -350,16 +356,18 @@ bool edge_swap_stage(const Surface_reconstruction_options& o, Surface_reconstruc
     r.cost_before_swaps = data.template energy<ConcurrencyTag>(mesh);
     if (!finite_energy(r.cost_before_swaps, r))
       return false;
-    r.swaps = optimize_triangle_mesh(mesh, criterion);
+    r.swaps = optimize_triangle_mesh(mesh, criterion, parameters::avoid_border_chords(true));
     r.cost_after_swaps = data.template energy<ConcurrencyTag>(mesh);
   } else if (o.swaps != Reconstruction_swaps::none) {
     Discrete_curvature_criterion_3<Mesh> criterion(mesh, curvature_cost(o.swaps));
     r.cost_before_swaps = criterion.global_cost();
-    r.swaps = optimize_triangle_mesh(mesh, criterion);
+    r.swaps = optimize_triangle_mesh(mesh, criterion, parameters::avoid_border_chords(true));
     r.cost_after_swaps = criterion.global_cost();
   }
   // Chords (interior edges joining two border vertices) would give degenerate triangles on the
-  // straight sides of a square border: swap them away.
+  // straight sides of a square border: the swaps make none, and those of the lifted Delaunay
+  // triangulation (ears at the corners of the meshless parameterization's square) are swapped
+  // away.
   r.border_chords_left = flip_border_chords(mesh);
   r.min_angle_after_swaps = min_angle_degrees(mesh);
   return true;
@@ -519,7 +527,8 @@ struct Ignore_reconstruction_stages {
 Hormann's pipeline from a point cloud sampled on a disk-like surface to a smooth surface:
 (1) the meshless parameterization of the samples (Floater-Reimers), (2) the Delaunay
 triangulation of the parameter points lifted to the samples, (3) edge swaps that lower a
-discrete curvature or the Clough-Tocher thin-plate energy, then the border chords swapped away,
+discrete curvature or the Clough-Tocher thin-plate energy (the degenerate triangles of collinear
+samples swapped away before, the border chords after),
 (4) a mesh parameterization through CGAL's `Surface_mesh_parameterization`, (5) a regular
 remesh in the parameter domain, (6) a cubic B-spline surface (fitted to the samples or
 interpolating the quad remesh) or the C<sup>1</sup> Clough-Tocher surface over the optimized

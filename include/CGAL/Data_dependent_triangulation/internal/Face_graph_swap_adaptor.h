@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstddef>
 #include <utility>
+#include <vector>
 
 namespace CGAL {
 namespace Data_dependent_triangulation {
@@ -35,9 +36,18 @@ public:
   typedef Swap_configuration<Vertex_handle, Point> Configuration;
 
   Face_graph_swap_adaptor(Mesh& mesh, VertexPointMap vpm, VertexIndexMap vim,
-                          EdgeIsConstrainedMap ecm, double maximum_normal_angle_degrees)
+                          EdgeIsConstrainedMap ecm, double maximum_normal_angle_degrees,
+                          bool avoid_border_chords = false)
       : g_(mesh), vpm_(vpm), vim_(vim), ecm_(ecm), limit_angle_(maximum_normal_angle_degrees < 180),
-        cos_limit_(std::cos(maximum_normal_angle_degrees * 3.14159265358979323846 / 180)) {}
+        cos_limit_(std::cos(maximum_normal_angle_degrees * 3.14159265358979323846 / 180)) {
+    // Swaps of interior edges never change which vertices are on the border: mark them once.
+    if (avoid_border_chords) {
+      on_border_.assign(num_vertices(g_), false);
+      for (auto h : halfedges(g_))
+        if (is_border(h, g_))
+          on_border_[id(target(h, g_))] = true;
+    }
+  }
 
   std::size_t id(Vertex_handle v) const { return static_cast<std::size_t>(get(vim_, v)); }
   bool less(Vertex_handle u, Vertex_handle v) const { return id(u) < id(v); }
@@ -78,6 +88,8 @@ public:
     const Vertex_handle a = source(h, g_), b = target(h, g_), c = third(h), d = third(o);
     if (c == d || halfedge(c, d, g_).second)
       return Swap_status::invalid; // the new edge would duplicate one (or close a tetrahedron)
+    if (!on_border_.empty() && on_border_[id(c)] && on_border_[id(d)])
+      return Swap_status::invalid; // a border chord
     q.vertices = {{a, b, c, d}};
     q.points = {{get(vpm_, a), get(vpm_, b), get(vpm_, c), get(vpm_, d)}};
     const auto& p = q.points;
@@ -157,6 +169,7 @@ private:
   EdgeIsConstrainedMap ecm_;
   bool limit_angle_;
   double cos_limit_;
+  std::vector<bool> on_border_; // by vertex index; empty unless border chords are avoided
 };
 
 } // namespace internal

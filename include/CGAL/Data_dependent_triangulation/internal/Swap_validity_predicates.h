@@ -143,6 +143,19 @@ template <class K> struct Mesh_swap_tests_impl {
     }
   };
 
+  // The swap of a-b in the ear (a, b, c) (c on the border with its edges to a and b, so the ear
+  // has no other neighbour) and (b, a, d) agrees with the face across, whatever the ear's own
+  // normal: the new normals, of (a, d, c) and of (b, c, d), have positive dot products with the
+  // normal of (b, a, d) and with each other. (A sliver ear folded onto its neighbour fails
+  // `Keeps_orientation`, although the swap removes the fold.)
+  struct Ear_swap_keeps_neighbour_orientation {
+    result_type operator()(const Point_3& a, const Point_3& b, const Point_3& c,
+                           const Point_3& d) const {
+      const Vector_3 n1 = normal(b, a, d), n2 = normal(a, d, c), n3 = normal(b, c, d);
+      return (n2 * n1 > FT(0)) & (n3 * n1 > FT(0)) & (n2 * n3 > FT(0));
+    }
+  };
+
   // The normals of (p, q, r) and (s, t, u) make an angle whose cosine is at least `cosine`.
   struct Normal_angle_within {
     result_type operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s,
@@ -185,6 +198,10 @@ template <class K> struct Keeps_orientation_test {
   typedef typename Mesh_swap_tests_impl<K>::Keeps_orientation type;
 };
 template <class K> using Keeps_orientation = typename Keeps_orientation_test<K>::type;
+template <class K> struct Ear_swap_test {
+  typedef typename Mesh_swap_tests_impl<K>::Ear_swap_keeps_neighbour_orientation type;
+};
+template <class K> using Ear_swap_keeps_neighbour_orientation = typename Ear_swap_test<K>::type;
 template <class K> struct Normal_angle_within_test {
   typedef typename Mesh_swap_tests_impl<K>::Normal_angle_within type;
 };
