@@ -118,8 +118,10 @@ TEST(NestedDissectionLu, SameSolutionBitForBitOnEveryRun) {
 }
 
 // METIS keeps global state (its random generator): concurrent solves must still order alike.
+// Many small solves, so that the orderings overlap: with the mutex around METIS removed, this
+// failed in 5 of 6 runs (2026-12-25), in about a second each.
 TEST(NestedDissectionLu, ConcurrentSolvesEqualTheSequentialOneBitForBit) {
-  const Matrix a = grid_system(80, 6);
+  const Matrix a = grid_system(30, 6);
   const Eigen::MatrixXd b = right_hand_sides(a.rows(), 7);
   Solver reference;
   ASSERT_TRUE(reference.compute(a));
@@ -128,7 +130,7 @@ TEST(NestedDissectionLu, ConcurrentSolvesEqualTheSequentialOneBitForBit) {
   std::vector<std::thread> threads;
   for (Eigen::MatrixXd& result : results)
     threads.emplace_back([&a, &b, &result] {
-      for (int round = 0; round < 10; ++round) {
+      for (int round = 0; round < 40; ++round) {
         Solver solver;
         if (solver.compute(a))
           result = solver.solve(b);
