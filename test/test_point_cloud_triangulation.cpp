@@ -247,6 +247,50 @@ TEST(Point_cloud_triangulation, a_sliver_ear_folded_onto_its_neighbour_is_swappe
   EXPECT_FALSE(CGAL::halfedge(b[1], x, far).second);
 }
 
+// Longer diagonals first, in space (the cost is minus the squared length; exact with Epick): a
+// criterion that wants every valid swap to a longer edge, chords included.
+struct Longer_diagonal_3 {
+  template <class V>
+  DDT::Swap_evaluation evaluate(const DDT::Swap_configuration<V, K::Point_3>& q) const {
+    const auto& p = q.points; // a, b, c, d
+    DDT::Swap_evaluation result;
+    result.comparison = K::Compare_squared_distance_3()(p[0], p[1], p[2], p[3]);
+    result.approximate_decrease =
+        CGAL::squared_distance(p[2], p[3]) - CGAL::squared_distance(p[0], p[1]);
+    return result;
+  }
+};
+
+// A square p0 p1 p2 p3 with an interior vertex x near p3: the swap of x-p1 to the longer p0-p2 is
+// valid and wanted, and p0-p2 joins two border vertices. With avoid_border_chords it is refused.
+TEST(Point_cloud_triangulation, swaps_can_be_kept_from_making_border_chords) {
+  auto square = [](Mesh& mesh, std::array<Mesh::Vertex_index, 5>& v) {
+    v = {{mesh.add_vertex(K::Point_3(0, 0, 0)), mesh.add_vertex(K::Point_3(1, 0, 0)),
+          mesh.add_vertex(K::Point_3(1, 1, 0)), mesh.add_vertex(K::Point_3(0, 1, 0)),
+          mesh.add_vertex(K::Point_3(0.2, 0.8, 0))}};
+    for (int k = 0; k < 4; ++k)
+      mesh.add_face(v[std::size_t(k)], v[std::size_t((k + 1) % 4)], v[4]);
+  };
+  Longer_diagonal_3 criterion;
+  Mesh free, kept;
+  std::array<Mesh::Vertex_index, 5> v;
+  square(free, v);
+  auto chords = [&v](const Mesh& mesh) {
+    return int(CGAL::halfedge(v[0], v[2], mesh).second) +
+           int(CGAL::halfedge(v[1], v[3], mesh).second);
+  };
+  const DDT::Flip_statistics made = DDT::optimize_triangle_mesh(free, criterion);
+  EXPECT_GE(made.number_of_swaps, 1u);
+  EXPECT_EQ(chords(free), 1);
+  square(kept, v);
+  const DDT::Flip_statistics refused =
+      DDT::optimize_triangle_mesh(kept, criterion, DDT::parameters::avoid_border_chords(true));
+  EXPECT_EQ(refused.number_of_swaps, 0u);
+  EXPECT_GT(refused.number_of_invalid_candidates, 0u);
+  EXPECT_EQ(chords(kept), 0);
+  EXPECT_TRUE(CGAL::halfedge(v[1], v[4], kept).second);
+}
+
 // Collinear triples decided with exact rationals, apart from the library's filtered predicates.
 std::size_t collinear_faces(const Mesh& mesh) {
   typedef CGAL::Exact_rational Q;
