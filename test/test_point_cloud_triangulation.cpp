@@ -289,6 +289,21 @@ TEST(Point_cloud_triangulation, swaps_can_be_kept_from_making_border_chords) {
   EXPECT_GT(refused.number_of_invalid_candidates, 0u);
   EXPECT_EQ(chords(kept), 0);
   EXPECT_TRUE(CGAL::halfedge(v[1], v[4], kept).second);
+
+  // Without an interior vertex every interior edge is a chord: swapping one for another does not
+  // add one, so it is still made (p0-p2 -> the longer p1-p3 of a rhombus).
+  Mesh rhombus;
+  const auto r0 = rhombus.add_vertex(K::Point_3(0, 0, 0)),
+             r1 = rhombus.add_vertex(K::Point_3(2, -1, 0)),
+             r2 = rhombus.add_vertex(K::Point_3(1, 0, 0)),
+             r3 = rhombus.add_vertex(K::Point_3(-1, 1, 0));
+  rhombus.add_face(r0, r1, r2);
+  rhombus.add_face(r0, r2, r3);
+  EXPECT_EQ(
+      DDT::optimize_triangle_mesh(rhombus, criterion, DDT::parameters::avoid_border_chords(true))
+          .number_of_swaps,
+      1u);
+  EXPECT_TRUE(CGAL::halfedge(r1, r3, rhombus).second);
 }
 
 // Collinear triples decided with exact rationals, apart from the library's filtered predicates.

@@ -32,7 +32,9 @@ following hold, each decided exactly (the kernel's predicates when they are exac
 Epick's, or an interval stage with an exact rational fallback):
 - it is not constrained (`edge_is_constrained_map`) and `c != d`;
 - the edge `(c, d)` does not exist yet (the mesh stays a combinatorial surface);
-- with `avoid_border_chords`, `c` and `d` are not both border vertices;
+- with `avoid_border_chords`, `(c, d)` is not a new border chord: `c` and `d` are not both border
+  vertices, unless `a` and `b` are too (so the number of chords never grows, and a mesh without
+  interior vertices, all chords, can still be optimized);
 - neither new triangle `(a, d, c)`, `(b, c, d)` is degenerate (collinear points);
 - the surface keeps its orientation (no fold): each new normal has a positive dot product with
   each old normal;
@@ -85,7 +87,8 @@ statistics, fewer evaluations; 40 bytes per halfedge).
     \cgalParamDefault{180 (no limit)}
   \cgalParamNEnd
   \cgalParamNBegin{avoid_border_chords}
-    \cgalParamDescription{when `true`, no swap creates an edge between two border vertices, set by
+    \cgalParamDescription{when `true`, no swap replaces an edge by an edge between two border
+      vertices unless the old edge joins two border vertices too, set by
       `Data_dependent_triangulation::parameters::avoid_border_chords()`}
     \cgalParamDefault{`false`}
   \cgalParamNEnd

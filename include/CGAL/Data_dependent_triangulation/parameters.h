@@ -125,10 +125,11 @@ CGAL_DDT_PACKAGE_PARAMETER(flip_order, Flip_order)
 CGAL_DDT_PACKAGE_PARAMETER(maximum_normal_angle, double)
 
 /// \ingroup PkgDataDependentTriangulationFlipper
-/// Named parameter of the mesh flipper: when `true`, a swap is made only if its new edge does not
-/// join two border vertices (default `false`). Such a chord makes its triangles degenerate when
-/// both ends land on one straight side of a fixed-border parameterization (see
-/// `flip_border_chords()`), and the ear it closes can rarely be swapped back.
+/// Named parameter of the mesh flipper: when `true`, a swap is not made if its new edge joins two
+/// border vertices and the old one does not (default `false`): the number of such border chords
+/// never grows. A chord makes its triangles degenerate when both ends land on one straight side of
+/// a fixed-border parameterization (see `flip_border_chords()`), and the ear it closes can rarely
+/// be swapped back.
 /// `avoid_border_chords(b, more)` puts it in front of the parameter chain `more`.
 CGAL_DDT_PACKAGE_PARAMETER(avoid_border_chords, bool)
 

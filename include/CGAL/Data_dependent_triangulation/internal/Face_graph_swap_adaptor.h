@@ -88,8 +88,9 @@ public:
     const Vertex_handle a = source(h, g_), b = target(h, g_), c = third(h), d = third(o);
     if (c == d || halfedge(c, d, g_).second)
       return Swap_status::invalid; // the new edge would duplicate one (or close a tetrahedron)
-    if (!on_border_.empty() && on_border_[id(c)] && on_border_[id(d)])
-      return Swap_status::invalid; // a border chord
+    if (!on_border_.empty() && on_border_[id(c)] && on_border_[id(d)] &&
+        !(on_border_[id(a)] && on_border_[id(b)]))
+      return Swap_status::invalid; // a new border chord
     q.vertices = {{a, b, c, d}};
     q.points = {{get(vpm_, a), get(vpm_, b), get(vpm_, c), get(vpm_, d)}};
     const auto& p = q.points;
