@@ -365,7 +365,7 @@ bool edge_swap_stage(const Surface_reconstruction_options& o, Surface_reconstruc
     r.cost_after_swaps = criterion.global_cost();
   }
   // Chords (interior edges joining two border vertices) would give degenerate triangles on the
-  // straight sides of a square border: the swaps make none, and those of the lifted Delaunay
+  // straight sides of a square border: the swaps add none, and those of the lifted Delaunay
   // triangulation (ears at the corners of the meshless parameterization's square) are swapped
   // away.
   r.border_chords_left = flip_border_chords(mesh);
