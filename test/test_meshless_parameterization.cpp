@@ -15,10 +15,12 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <queue>
@@ -752,6 +754,43 @@ TEST(Meshless_parameterization, normal_orientation_heap_equals_lazy_prim) {
               lazy_prim_signs(graph, normals))
         << "round " << round;
   }
+}
+
+// The advancing front's priority depends on the facet's points only (CGAL 5.5 takes equal
+// priorities in the order of heap addresses): the same facet seen from its two cells, with its
+// points in another order, gets the same value, within a relative 2^-32 above the radius; two
+// facets of equal radius get different values.
+struct Fake_vertex {
+  CGAL::Epick::Point_3 p;
+  const CGAL::Epick::Point_3& point() const { return p; }
+};
+struct Fake_cell {
+  std::array<const Fake_vertex*, 4> v;
+  const Fake_vertex* vertex(int i) const { return v[std::size_t(i)]; }
+};
+struct Fake_front {
+  double radius;
+  double infinity() const { return std::numeric_limits<double>::infinity(); }
+  double smallest_radius_delaunay_sphere(const Fake_cell*, int) const { return radius; }
+};
+
+TEST(Meshless_parameterization, front_priorities_depend_on_the_facet_not_on_addresses) {
+  const Fake_vertex a{{0, 0, 0}}, b{{1, 0, 0}}, c{{0, 1, 0}}, d{{0, 0, 1}}, e{{0, 0, -1}};
+  const Fake_cell first{{{&a, &b, &c, &d}}}, second{{{&e, &c, &a, &b}}}; // facet abc in both
+  const DDT::internal::Bounded_perimeter_priority priority{100};
+  const Fake_front front{0.75};
+  const Fake_cell* one = &first;
+  const Fake_cell* other = &second;
+  const double p1 = priority(front, one, 3), p2 = priority(front, other, 0);
+  EXPECT_EQ(p1, p2);
+  EXPECT_GE(p1, 0.75);
+  EXPECT_LE(p1, 0.75 * (1 + 0x1p-32));
+  const double p3 = priority(front, one, 0); // facet bcd, the same radius
+  EXPECT_NE(p1, p3);
+  EXPECT_GE(p3, 0.75);
+  // Facets longer than the bound are refused, whatever their radius.
+  const DDT::internal::Bounded_perimeter_priority tight{1};
+  EXPECT_EQ(tight(front, one, 3), front.infinity());
 }
 
 } // namespace meshless_parameterization_test

@@ -589,10 +589,15 @@ least 5 points and a quarter of the boundary's length in points (a hole or a sec
 (a concave stretch of the boundary) are interior points of the parameterization. The front runs
 on the points scaled by the power of two that brings their bounding-box diagonal into [1, 2)
 (exact; CGAL's advancing front has absolute tolerances), so the result does not depend on the
-extent of the cloud: every other step compares lengths with lengths. The loop starts at
-its smallest index and is oriented so that the largest coordinate (in absolute value) of its vector
-area 1/2 sum p_k x p_k+1 is positive: a cloud spread over the xy-plane keeps the orientation of (x,
-y). A user-given loop keeps its order.
+extent of the cloud: every other step compares lengths with lengths. CGAL 5.5's front takes
+candidates of equal priority (common: the facets of a cell whose smallest Delaunay sphere is its
+circumsphere) in the order of heap addresses; each priority is therefore raised by less than a
+relative 2.3e-10, by a hash of the facet's points, so that the boundary does not depend on what
+the process allocated before (on a noisy cloud of 32000 samples it did: `ddt reconstruct` found
+other boundaries with and without an output option, and the Python module a third). The loop starts
+at its smallest index and is oriented so that the largest coordinate (in absolute value) of its
+vector area 1/2 sum p_k x p_k+1 is positive: a cloud spread over the xy-plane keeps the orientation
+of (x, y). A user-given loop keeps its order.
 
 Interior points whose ring is open (e.g. next to a sparser region) get their ring from the 2k, 4k,
 then 8k nearest neighbours (stopping at the first closed one); if it is still open they get

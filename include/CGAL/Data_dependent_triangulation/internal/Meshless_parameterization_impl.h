@@ -25,6 +25,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <set>
@@ -263,6 +265,15 @@ inline std::array<double, 3> vector_area(const std::vector<Meshless_kernel::Poin
 constexpr double meshless_boundary_perimeter_factor = 10;
 
 /// The priority of CGAL's advancing front, refusing facets longer than `bound`.
+///
+/// Ties: CGAL 5.5 keeps the candidate edges of the front in a `std::set` of (priority, pointer to
+/// the edge's record), so equal priorities are taken in the order of heap addresses, which change
+/// with anything the process allocated before; and equal priorities are common (the facets of a
+/// cell whose smallest Delaunay sphere is the cell's circumsphere). On noisy clouds that order
+/// decided the surface found: `ddt reconstruct` found other boundaries with and without an output
+/// option. So each finite priority is raised by a number of units in the last place below 2^20
+/// (a relative 2.3e-10 at most) taken from a hash of the facet's three points, the same from both
+/// of its cells: ties are broken by the geometry, not by addresses.
 struct Bounded_perimeter_priority {
   double bound;
   template <class Advancing_front, class Cell_handle>
@@ -275,7 +286,32 @@ struct Bounded_perimeter_priority {
               CGAL::squared_distance(cell->vertex(a)->point(), cell->vertex(b)->point())));
     if (perimeter > bound)
       return front.infinity();
-    return front.smallest_radius_delaunay_sphere(cell, index);
+    const double radius = front.smallest_radius_delaunay_sphere(cell, index);
+    if (!(radius < front.infinity()) || !(radius > 0))
+      return radius;
+    return radius + radius * (double(facet_hash(cell, index) & 0xFFFFF) * 0x1p-52);
+  }
+
+  // A hash of the facet's points, independent of their order (FNV-1a over each point's
+  // coordinates, summed, then mixed by splitmix64's finalizer so that the low bits used above
+  // depend on every bit: round coordinates have all-zero low mantissa bits).
+  template <class Cell_handle> static std::uint64_t facet_hash(Cell_handle& cell, int index) {
+    std::uint64_t sum = 0;
+    for (int a = 0; a < 4; ++a) {
+      if (a == index)
+        continue;
+      const auto& p = cell->vertex(a)->point();
+      std::uint64_t h = 1469598103934665603ull;
+      for (double c : {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &c, sizeof bits);
+        h = (h ^ bits) * 1099511628211ull;
+      }
+      sum += h;
+    }
+    sum = (sum ^ (sum >> 30)) * 0xbf58476d1ce4e5b9ull;
+    sum = (sum ^ (sum >> 27)) * 0x94d049bb133111ebull;
+    return sum ^ (sum >> 31);
   }
 };
 
