@@ -5,7 +5,6 @@
 #define CGAL_DATA_DEPENDENT_TRIANGULATION_FLIP_DEGENERATE_TRIANGLES_H
 
 #include <CGAL/Data_dependent_triangulation/internal/Swap_validity_predicates.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -25,30 +24,6 @@ struct Degenerate_triangle_flips {
   std::size_t flipped = 0; ///< degenerate triangles swapped away, one swap each
   std::size_t left = 0;    ///< degenerate triangles that no valid swap removes
 };
-
-namespace internal {
-
-// Whether q lies strictly between p and r on their line (exact; through Epick's filtered
-// predicates for a kernel whose predicates are not exact).
-template <class K, bool exact = Has_exact_predicates<K>::value> struct Exact_strictly_between_3 {
-  bool operator()(const typename K::Point_3& p, const typename K::Point_3& q,
-                  const typename K::Point_3& r) const {
-    return typename K::Collinear_3()(p, q, r) &&
-           typename K::Collinear_are_strictly_ordered_along_line_3()(p, q, r);
-  }
-};
-
-template <class K> struct Exact_strictly_between_3<K, false> {
-  typedef Exact_predicates_inexact_constructions_kernel Epick;
-  bool operator()(const typename K::Point_3& p, const typename K::Point_3& q,
-                  const typename K::Point_3& r) const {
-    return Exact_strictly_between_3<Epick>()(Exact_collinear_3<K>::convert(p),
-                                             Exact_collinear_3<K>::convert(q),
-                                             Exact_collinear_3<K>::convert(r));
-  }
-};
-
-} // namespace internal
 
 /*!
 \ingroup PkgDataDependentTriangulationPipeline

@@ -271,9 +271,9 @@ constexpr double meshless_boundary_perimeter_factor = 10;
 /// with anything the process allocated before; and equal priorities are common (the facets of a
 /// cell whose smallest Delaunay sphere is the cell's circumsphere). On noisy clouds that order
 /// decided the surface found: `ddt reconstruct` found other boundaries with and without an output
-/// option. So each finite priority is raised by a number of units in the last place below 2^20
-/// (a relative 2.3e-10 at most) taken from a hash of the facet's three points, the same from both
-/// of its cells: ties are broken by the geometry, not by addresses.
+/// option. So each finite priority r becomes r (1 + k 2^-52), k < 2^20 (a relative 2.3e-10 at
+/// most) taken from a hash of the facet's three points, the same from both of its cells: ties are
+/// broken by the geometry, not by addresses.
 struct Bounded_perimeter_priority {
   double bound;
   template <class Advancing_front, class Cell_handle>
@@ -292,9 +292,10 @@ struct Bounded_perimeter_priority {
     return radius + radius * (double(facet_hash(cell, index) & 0xFFFFF) * 0x1p-52);
   }
 
-  // A hash of the facet's points, independent of their order (FNV-1a over each point's
-  // coordinates, summed, then mixed by splitmix64's finalizer so that the low bits used above
-  // depend on every bit: round coordinates have all-zero low mantissa bits).
+  // A hash of the facet's points, independent of their order: FNV-1a steps on each point's three
+  // coordinate bit patterns, summed over the points, then mixed by splitmix64's finalizer so that
+  // the low bits used above depend on every bit (round coordinates have all-zero low mantissa
+  // bits).
   template <class Cell_handle> static std::uint64_t facet_hash(Cell_handle& cell, int index) {
     std::uint64_t sum = 0;
     for (int a = 0; a < 4; ++a) {

@@ -110,6 +110,26 @@ template <class K> struct Exact_collinear_3<K, false> {
   }
 };
 
+// Whether q lies strictly between p and r on their line (exact; through Epick's filtered
+// predicates for a kernel whose predicates are not exact).
+template <class K, bool exact = Has_exact_predicates<K>::value> struct Exact_strictly_between_3 {
+  bool operator()(const typename K::Point_3& p, const typename K::Point_3& q,
+                  const typename K::Point_3& r) const {
+    return typename K::Collinear_3()(p, q, r) &&
+           typename K::Collinear_are_strictly_ordered_along_line_3()(p, q, r);
+  }
+};
+
+template <class K> struct Exact_strictly_between_3<K, false> {
+  typedef Exact_predicates_inexact_constructions_kernel Epick;
+  bool operator()(const typename K::Point_3& p, const typename K::Point_3& q,
+                  const typename K::Point_3& r) const {
+    return Exact_strictly_between_3<Epick>()(Exact_collinear_3<K>::convert(p),
+                                             Exact_collinear_3<K>::convert(q),
+                                             Exact_collinear_3<K>::convert(r));
+  }
+};
+
 // Polynomial sign tests of the mesh flipper (no division, no square root), written once for an
 // interval and an exact rational kernel and evaluated by `filtered_test` below.
 template <class K> struct Mesh_swap_tests_impl {
