@@ -774,7 +774,7 @@ the set closest in arc length to CGAL's corners among the corners and the inner 
 next to the chords' ends (the tip of an ear becomes a corner; `corners_moved` in the result). If
 no such set exists, the first map is kept and its flipped triangles are reported. The option is
 off by default: a corner far from CGAL's choice distorts the whole map (measured in
-`ddt reconstruct` on 32000 samples of a wavy height field: one ear in the middle of a side, mean
+`ddt reconstruct` on 32000 samples of a wavy height field: one ear far from CGAL's corners, mean
 angle distortion 3.0 -> 5.3 degrees, rms error of the smooth surface 2.5 times larger), while the
 degenerate triangle only spoils its own corner of the map. LSCM and
 ARAP (two pinned vertices) are translated and scaled uniformly so that their bounding box touches
