@@ -13,7 +13,8 @@ the modules in benchmark/studies/, which say what they measure and how.
 
 Checks (exit status 1 if one fails, so that the quick mode is a smoke test that can fail): our
 rows give a finite value at every query; on every data set the energy DDT's spline energy is at
-most the Delaunay one (same exact gradients); with Epick and Epeck no degenerate case crashes,
+most the Delaunay one (same exact gradients, or estimated ones re-estimated with the round of
+lowest energy kept); with Epick and Epeck no degenerate case crashes,
 hangs, yields an invalid triangulation or a non-finite value; every ddt_study call succeeds.
 Peers are never checked, only reported.
 """
@@ -304,14 +305,16 @@ def write_energy_tables(records, peer_energy, sets, results):
                              "core reduction %":
                                  100 * (1 - o["core_energy"] / d["core_energy"]),
                              "largest face share Delaunay": d["largest_face_share"],
-                             "swaps": o["swaps"], "rounds": o["rounds"]})
-                if g == "exact":
-                    results.check(float(o["energy"]) <= float(d["energy"]) * (1 + 1e-12),
-                                  f"{s} {function}: DDT energy {o['energy']} above Delaunay "
-                                  f"{d['energy']} with exact gradients")
+                             "swaps": o["swaps"], "rounds": o["rounds"],
+                             "kept round": o["kept_round"]})
+                # estimated gradients start from those of the Delaunay row and the pass of
+                # lowest energy is kept, so the DDT never ends above the Delaunay energy either
+                results.check(float(o["energy"]) <= float(d["energy"]) * (1 + 1e-12),
+                              f"{s} {function}: DDT energy {o['energy']} above Delaunay "
+                              f"{d['energy']} with {g} gradients")
     results.table("energy_all", rows, "Thin-plate energy of the CT spline on Delaunay and on the "
                   "energy DDT (from Delaunay; estimated gradients re-estimated, at most 3 flip "
-                  "passes). 'core' = the faces whose centroid is at least "
+                  "passes, the one of lowest energy kept). 'core' = the faces whose centroid is at least "
                   f"{CORE_MARGIN:g} x the bounding-box diagonal inside the hull.")
     summary = []
     for s in sets:

@@ -1249,6 +1249,39 @@ TEST_F(DdtCli, OtherPlanarCriteriaRun) {
   EXPECT_EQ(report(path("d.json")).get<std::string>("aggregation"), "l1");
 }
 
+// Minimum-curvature gradients re-estimated on Renka and Brown's set 1 raise the energy after the
+// first round (the gradients at the vertices of a hull sliver change): the run keeps the round of
+// lowest energy, and ends where a run stopped after that round ends.
+TEST_F(DdtCli, ReestimationKeepsTheRoundOfLowestEnergy) {
+  const std::string input = data("franke_100.csv");
+  write_without_gradients(input, path("xyf.csv"), false);
+  auto run = [&](int rounds, const std::string& name) {
+    const Ddt_result r =
+        ddt({"optimize", "--input", path("xyf.csv"), "--gradients", "global-curvature",
+             "--reestimate", std::to_string(rounds), "--triangles-out", path(name + ".txt"),
+             "--report", path(name + ".json")});
+    EXPECT_EQ(r.status, 0) << r.err;
+    return report(path(name + ".json"));
+  };
+  const auto r = run(4, "four");
+  std::vector<double> after;
+  for (const auto& item : r.get_child("rounds"))
+    after.push_back(item.second.get<double>("energy_after"));
+  ASSERT_GE(after.size(), 2u);
+  const std::size_t lowest = std::min_element(after.begin(), after.end()) - after.begin();
+  ASSERT_GT(*std::max_element(after.begin(), after.end()), after[lowest])
+      << "the data no longer make a round worse than another";
+  EXPECT_EQ(r.get<std::size_t>("kept_round"), lowest + 1);
+  EXPECT_EQ(r.get<double>("energy_after"), after[lowest]);
+  EXPECT_LE(r.get<double>("energy_after"), r.get<double>("energy_before"));
+  // the spline written is the kept one: its energy, computed again by the output stage, and its
+  // triangles are those of a run that stops after the kept round
+  EXPECT_EQ(r.get<double>("energy"), after[lowest]);
+  const auto shorter = run(int(lowest) + 1, "shorter");
+  EXPECT_EQ(shorter.get<double>("energy"), r.get<double>("energy"));
+  EXPECT_EQ(read_text(path("shorter.txt")), read_text(path("four.txt")));
+}
+
 TEST_F(DdtCli, ReestimatedGlobalEnergyGradientsNeverRaiseTheEnergy) {
   const std::string input = data("franke_100.csv");
   write_without_gradients(input, path("xyf.csv"), false);
@@ -1265,6 +1298,8 @@ TEST_F(DdtCli, ReestimatedGlobalEnergyGradientsNeverRaiseTheEnergy) {
   ASSERT_LE(rounds.size(), 6u);
   EXPECT_TRUE(rounds.size() == 6 || rounds.back().get<int>("swaps") == 0);
   EXPECT_EQ(rounds.front().get<double>("energy_before"), r.get<double>("energy_before"));
+  // each round starts at most where the last one ended: the last one is the lowest
+  EXPECT_EQ(r.get<std::size_t>("kept_round"), rounds.size());
   EXPECT_EQ(rounds.back().get<double>("energy_after"), r.get<double>("energy_after"));
   EXPECT_EQ(r.get<double>("energy"), r.get<double>("energy_after"));
   EXPECT_NE(r.get<std::string>("energy_gradients").find("re-estimated"), std::string::npos);
@@ -1306,16 +1341,21 @@ TEST_F(DdtCli, OptimizeShipMesh) {
   EXPECT_EQ(rows.size(), 9u);
   EXPECT_EQ(r.get<int>("mesh_out.triangles"), 7 * 4);
 
-  // re-estimated normals: the last round (no swap) uses the normals of the final mesh, so
-  // energy_after is the library's energy on the written triangles
+  // re-estimated normals: the last round made no swap, so its triangles are the written ones and
+  // its energy is the library's on them with their own normals; the run keeps the round of lowest
+  // energy (an earlier one may be lower with the normals of the mesh before it)
   run = ddt({"optimize", "--input", input, "--triangles", triangles, "--reestimate", "4",
              "--triangles-out", path("ship4.txt"), "--report", path("ship4.json")});
   ASSERT_EQ(run.status, 0) << run.err;
   const auto r4 = report(path("ship4.json"));
-  ASSERT_GE(r4.get_child("rounds").size(), 2u);
+  std::vector<double> after;
+  for (const auto& item : r4.get_child("rounds"))
+    after.push_back(item.second.get<double>("energy_after"));
+  ASSERT_GE(after.size(), 2u);
   EXPECT_EQ(r4.get_child("rounds").back().second.get<int>("swaps"), 0);
-  expect_relative(r4.get<double>("energy_after"),
-                  library_energy_parametric(input, path("ship4.txt")), 1e-9);
+  expect_relative(after.back(), library_energy_parametric(input, path("ship4.txt")), 1e-9);
+  EXPECT_EQ(r4.get<double>("energy_after"), *std::min_element(after.begin(), after.end()));
+  EXPECT_EQ(r4.get<double>("energy_after"), after.at(r4.get<std::size_t>("kept_round") - 1));
 
   // a sharp-feature limit leaves fewer edges swappable
   run = ddt({"optimize", "--input", input, "--triangles", triangles, "--maximum-normal-angle", "10",

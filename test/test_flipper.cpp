@@ -46,6 +46,7 @@
 #include <cstdint>
 #include <cstring>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <set>
 #include <utility>
@@ -724,6 +725,75 @@ TEST(Flipper_2, outer_reestimation_loop_stops_when_no_swap_is_left) {
   const auto failing = DDT::optimize_with_reestimation(
       [&] { return DDT::optimize_triangulation_2(t, criterion); }, [] { return false; }, 4);
   EXPECT_EQ(failing.size(), 1u) << "a failed re-estimation ends the loop";
+}
+
+// The keeping-best loop on scripted rounds: the state is the number of the pass that made it, so
+// what save() and restore() do is visible.
+struct Scripted_rounds {
+  std::vector<double> energies;        // after each pass
+  std::size_t failing_reestimate = 99; // the re-estimation that fails (counted from 0)
+  int state = -1, saved = -2, saves = 0, restores = 0, passes = 0, reestimations = 0;
+
+  DDT::Reestimation_rounds run(std::size_t maximum_rounds) {
+    return DDT::optimize_with_reestimation_keeping_best(
+        [&] {
+          state = passes++;
+          DDT::Flip_statistics s;
+          s.number_of_swaps = 1;
+          return s;
+        },
+        [&] { return std::size_t(reestimations++) != failing_reestimate; },
+        [&] { return energies.at(std::size_t(state)); },
+        [&] {
+          saved = state;
+          ++saves;
+        },
+        [&] {
+          state = saved;
+          ++restores;
+        },
+        maximum_rounds);
+  }
+};
+
+TEST(Flipper_2, reestimation_keeps_the_first_round_of_lowest_energy) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Scripted_rounds a{{5, 3, 4, 2, 6}};
+  const DDT::Reestimation_rounds ra = a.run(5);
+  EXPECT_EQ(ra.rounds.size(), 5u);
+  EXPECT_EQ(ra.energies, a.energies);
+  EXPECT_EQ(ra.kept_round, 3u);
+  EXPECT_EQ(a.state, 3);
+  EXPECT_EQ(a.saves, 3) << "passes 0, 1 and 3 were the best so far";
+  EXPECT_EQ(a.restores, 1);
+
+  Scripted_rounds tie{{3, 3, 4}};
+  EXPECT_EQ(tie.run(3).kept_round, 0u);
+  EXPECT_EQ(tie.state, 0);
+
+  Scripted_rounds last_best{{3, 2, 1}};
+  EXPECT_EQ(last_best.run(3).kept_round, 2u);
+  EXPECT_EQ(last_best.restores, 0);
+  EXPECT_EQ(last_best.saves, 2) << "never after the last pass";
+
+  Scripted_rounds not_a_number{{nan, 7, 8}};
+  EXPECT_EQ(not_a_number.run(3).kept_round, 1u);
+  EXPECT_EQ(not_a_number.state, 1);
+
+  Scripted_rounds one{{4}};
+  EXPECT_EQ(one.run(1).kept_round, 0u);
+  EXPECT_EQ(one.saves + one.restores, 0) << "one pass needs no copy";
+
+  Scripted_rounds failing{{3, 5, 1}};
+  failing.failing_reestimate = 1; // after the second pass
+  const DDT::Reestimation_rounds rf = failing.run(3);
+  EXPECT_EQ(rf.rounds.size(), 2u);
+  EXPECT_EQ(rf.kept_round, 0u);
+  EXPECT_EQ(failing.state, 0);
+
+  Scripted_rounds none{{}};
+  EXPECT_TRUE(none.run(0).rounds.empty());
+  EXPECT_EQ(none.restores, 0);
 }
 
 // -------------------------------------------------------------------------------------------------

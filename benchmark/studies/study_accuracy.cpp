@@ -46,7 +46,7 @@ struct Row {
         aggregation(std::move(aggregation)), gradients(std::move(gradients)) {}
   std::string name, interpolant, triangulation, criterion, aggregation, gradients;
   double energy = nan;
-  std::size_t swaps = 0, rounds = 0;
+  std::size_t swaps = 0, rounds = 0, kept_round = 0; // kept_round: counted from 1, 0 if none
   double seconds = 0;
   std::string status = "ok";
   std::vector<double> values;
@@ -98,7 +98,7 @@ void run_linear(const Problem& p, Row& row, const DDT::Dyn_levin_rippa_cost* cos
                                                                         aggregation);
     const DDT::Flip_statistics s = DDT::optimize_triangulation_2(tr, criterion);
     row.swaps = s.number_of_swaps;
-    row.rounds = 1;
+    row.rounds = row.kept_round = 1;
   }
   row.values = linear_values(tr, p);
 }
@@ -112,16 +112,35 @@ void run_clough_tocher(const Problem& p, Row& row, const std::string& gradients,
   if (optimize) {
     DDT::Thin_plate_energy_criterion_2<Epick, decltype(values), decltype(gradient_map)> criterion(
         values, gradient_map);
-    const std::vector<DDT::Flip_statistics> rounds = DDT::optimize_with_reestimation(
+    Triangulation kept_tr;
+    std::vector<Vector> kept_g;
+    std::string kept_status;
+    const DDT::Reestimation_rounds r = DDT::optimize_with_reestimation_keeping_best(
         [&]() { return DDT::optimize_triangulation_2(tr, criterion); },
         [&]() {
           row.status = gradients_on(tr, p, gradients, g);
           return true;
         },
+        [&]() {
+          return DDT::Clough_tocher_interpolant_2<Triangulation, decltype(values),
+                                                  decltype(gradient_map)>(tr, values, gradient_map)
+              .thin_plate_energy();
+        },
+        [&]() {
+          kept_tr = tr;
+          kept_g = g;
+          kept_status = row.status;
+        },
+        [&]() {
+          tr.swap(kept_tr);
+          g.swap(kept_g);
+          row.status = kept_status;
+        },
         gradients == "exact" ? 1 : 3);
-    for (const DDT::Flip_statistics& s : rounds)
+    for (const DDT::Flip_statistics& s : r.rounds)
       row.swaps += s.number_of_swaps;
-    row.rounds = rounds.size();
+    row.rounds = r.rounds.size();
+    row.kept_round = r.kept_round + 1;
   }
   const DDT::Clough_tocher_interpolant_2<Triangulation, decltype(values), decltype(gradient_map)>
       spline(tr, values, gradient_map);
@@ -207,12 +226,12 @@ void write_rows(const std::string& path, const std::vector<Row>& rows) {
   if (!out)
     throw Input_error("cannot write " + path);
   out << "row,interpolant,triangulation,criterion,aggregation,gradients,energy,swaps,rounds,"
-         "seconds,status\n";
+         "kept_round,seconds,status\n";
   for (const Row& r : rows)
     out << r.name << ',' << r.interpolant << ',' << r.triangulation << ',' << r.criterion << ','
         << r.aggregation << ',' << r.gradients << ',' << ddt::format_double(r.energy) << ','
-        << r.swaps << ',' << r.rounds << ',' << ddt::format_double(r.seconds) << ",\"" << r.status
-        << "\"\n";
+        << r.swaps << ',' << r.rounds << ',' << r.kept_round << ',' << ddt::format_double(r.seconds)
+        << ",\"" << r.status << "\"\n";
   if (!out)
     throw Input_error("cannot write " + path + ": write failed");
 }

@@ -93,7 +93,8 @@ class CloughTocher2DInterpolator:
     max_swaps : int, optional
         At most this many swaps in all.
     reestimate : int
-        Flip passes, re-estimating the gradients on the new triangulation between them.
+        Flip passes, re-estimating the gradients on the new triangulation between them; the
+        pass of lowest energy is kept (``statistics["kept_round"]``, counted from 1).
     extrapolation : None or "linear"
         Outside the convex hull: ``fill_value`` (None), or the linear Taylor polynomial of the
         spline at the nearest boundary point.

@@ -94,6 +94,9 @@ public:
   const std::vector<DDT::Gradient_estimation_status>& gradient_status() const { return status_; }
   /// The flip passes ("ddt" only).
   const std::vector<Flip_round>& flip_rounds() const { return rounds_; }
+  /// The index in flip_rounds() of the pass whose triangulation and gradients are kept (the one
+  /// of lowest energy).
+  std::size_t kept_round() const { return kept_round_; }
   const Fit_settings& settings() const { return settings_; }
 
 private:
@@ -109,6 +112,7 @@ private:
   std::vector<std::vector<Vector_2>> gradients_; // per column, by row
   std::vector<DDT::Gradient_estimation_status> status_;
   std::vector<Flip_round> rounds_;
+  std::size_t kept_round_ = 0;
   std::vector<Interpolant> interpolants_; // per column
 };
 

@@ -136,7 +136,8 @@ py::object statistics(const Planar_fit& fit) {
   total["criterion"] = fit.settings().criterion;
   total["initial_triangulation"] = fit.settings().triangles.empty() ? "delaunay" : "given";
   total["energy_before"] = fit.flip_rounds().front().energy_before;
-  total["energy_after"] = fit.flip_rounds().back().energy_after;
+  total["energy_after"] = fit.flip_rounds()[fit.kept_round()].energy_after;
+  total["kept_round"] = fit.kept_round() + 1;
   total["rounds"] = rounds;
   return std::move(total);
 }

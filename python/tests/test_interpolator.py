@@ -226,6 +226,28 @@ def test_delaunay_criterion_from_any_triangulation_gives_the_delaunay_triangulat
     assert triangle_set(back["triangles"]) == triangle_set(scipy.spatial.Delaunay(p).simplices)
 
 
+def test_reestimation_keeps_the_round_of_lowest_energy():
+    # Renka and Brown's set 1 with Franke's function: the minimum-curvature gradients re-estimated
+    # after the first round raise the energy (hull slivers)
+    path = os.path.join(os.path.dirname(__file__), "..", "..", "test", "data", "franke_100.csv")
+    data = np.loadtxt(path, delimiter=",", skiprows=1)
+    p, values = data[:, :2], data[:, 2]
+    f = ddt.CloughTocher2DInterpolator(p, values, gradient_estimator="global-curvature",
+                                       triangulation="ddt", reestimate=4)
+    s = f.statistics
+    after = [r["energy_after"] for r in s["rounds"]]
+    assert max(after) > min(after), "the data no longer make a round worse than another"
+    assert s["kept_round"] == after.index(min(after)) + 1
+    assert s["energy_after"] == min(after) <= s["energy_before"]
+    # the interpolator is the kept round's: its energy, computed again, and its triangles are
+    # those of a run stopped after that round
+    assert f.energy == pytest.approx(s["energy_after"], rel=1e-12)
+    shorter = ddt.CloughTocher2DInterpolator(p, values, gradient_estimator="global-curvature",
+                                             triangulation="ddt", reestimate=s["kept_round"])
+    assert triangle_set(shorter.triangles) == triangle_set(f.triangles)
+    np.testing.assert_array_equal(shorter.vertex_gradients, f.vertex_gradients)
+
+
 @pytest.mark.parametrize("estimator", ["local", "global-curvature"])
 def test_reestimation_rounds_lower_the_energy_of_their_own_gradients(estimator):
     p = random_points(300, 24)
@@ -236,7 +258,8 @@ def test_reestimation_rounds_lower_the_energy_of_their_own_gradients(estimator):
     assert 1 < len(rounds) <= 4
     assert all(r["energy_after"] < r["energy_before"] for r in rounds if r["swaps"] > 0)
     assert f.statistics["swaps"] == sum(r["swaps"] for r in rounds)
-    if rounds[-1]["swaps"] == 0:  # converged: the gradients are the estimate on the result
+    if rounds[-1]["swaps"] == 0 and f.statistics["kept_round"] == len(rounds):
+        # converged and kept: the gradients are the estimate on the result
         again = ddt.CloughTocher2DInterpolator(p, values, gradient_estimator=estimator,
                                                triangulation=f.triangles)
         # the local fits use nearest neighbours only; the curvature iteration's last digits

@@ -28,6 +28,8 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -92,17 +94,18 @@ auto flip_parameters(const Optimization_options& p, std::size_t swaps) {
 }
 
 /// The outer loop and its record: one flip pass per round, re-estimating the gradients between
-/// rounds that swapped. `pass(limit)` runs one pass of at most `limit` swaps; `energy()` is the
-/// thin-plate energy of the current triangulation with the current gradients; `reestimate()`
-/// estimates the gradients on the current triangulation.
+/// rounds that swapped, and returning at the end to the round of lowest energy. `pass(limit)` runs
+/// one pass of at most `limit` swaps; `energy()` is the thin-plate energy of the current
+/// triangulation with the current gradients; `reestimate()` estimates the gradients on the current
+/// triangulation; `save()` copies the triangulation and gradients, `restore()` returns to the copy.
 class Rounds {
 public:
   /// `label` names the gradients, `estimated` tells whether they depend on the triangulation.
   Rounds(const Optimization_options& p, const std::string& label, bool estimated, Timings& timings)
       : p_(p), label_(label), estimated_(estimated), timings_(timings) {}
 
-  template <class Pass, class Energy, class Reestimate>
-  void run(Pass pass, Energy energy, Reestimate reestimate) {
+  template <class Pass, class Energy, class Reestimate, class Save, class Restore>
+  void run(Pass pass, Energy energy, Reestimate reestimate, Save save, Restore restore) {
     std::size_t budget = p_.max_swaps ? *p_.max_swaps : std::numeric_limits<std::size_t>::max();
     auto one_round = [&]() {
       Json_object round;
@@ -119,7 +122,7 @@ public:
       const Energy_value after = updated ? *updated : timed_energy(energy);
       if (rounds_.empty())
         energy_before_ = before.reported;
-      energy_after_ = after.reported;
+      last_energy_after_ = after.reported;
       round.add("swaps", s.number_of_swaps)
           .add("passes", s.number_of_passes)
           .add("evaluations", s.number_of_evaluations)
@@ -136,7 +139,12 @@ public:
       reestimate();
       return true;
     };
-    statistics_ = DDT::optimize_with_reestimation(one_round, next_gradients, p_.rounds);
+    auto energy_after_last_pass = [&]() { return last_energy_after_; };
+    const DDT::Reestimation_rounds r = DDT::optimize_with_reestimation_keeping_best(
+        one_round, next_gradients, energy_after_last_pass, save, restore, p_.rounds);
+    statistics_ = r.rounds;
+    kept_round_ = r.kept_round;
+    energy_after_ = r.energies[r.kept_round];
   }
 
   /// The report members (after "energy" and "min_angle_deg").
@@ -173,6 +181,7 @@ public:
         .add("min_angle_deg_before", min_angle_before)
         .add("min_angle_deg_after", min_angle_after)
         .add("reestimate", p_.rounds)
+        .add("kept_round", kept_round_ + 1)
         .add("rounds", rounds_);
     return r;
   }
@@ -209,14 +218,19 @@ private:
   std::string gradients_sentence() const {
     if (!estimated_)
       return "both with the given gradients";
-    if (rounds_.size() == 1)
-      return "both with the gradients (" + label_ + ") estimated on the initial triangulation";
-    return "energy_before with the gradients (" + label_ +
-           ") estimated on the initial triangulation, energy_after with those re-estimated on "
-           "the triangulation after round " +
-           std::to_string(rounds_.size() - 1) +
-           " (each entry of rounds gives the energies before and after its flip pass, with that "
-           "round's gradients)";
+    std::string s =
+        kept_round_ == 0
+            ? "both with the gradients (" + label_ + ") estimated on the initial triangulation"
+            : "energy_before with the gradients (" + label_ +
+                  ") estimated on the initial triangulation, energy_after with those re-estimated "
+                  "on the triangulation after round " +
+                  std::to_string(kept_round_);
+    if (rounds_.size() > 1)
+      s += " (the result is round " + std::to_string(kept_round_ + 1) + " of " +
+           std::to_string(rounds_.size()) +
+           ", the one of lowest energy; each entry of rounds gives the energies before and after "
+           "its flip pass, with that round's gradients)";
+    return s;
   }
 
   const Optimization_options& p_;
@@ -225,7 +239,8 @@ private:
   Timings& timings_;
   std::vector<Json_object> rounds_;
   std::vector<DDT::Flip_statistics> statistics_;
-  double energy_before_ = 0, energy_after_ = 0;
+  double energy_before_ = 0, energy_after_ = 0, last_energy_after_ = 0;
+  std::size_t kept_round_ = 0; // index in rounds_
 };
 
 void optimize_planar(const Fit_options& o, const Sites& sites) {
@@ -267,13 +282,26 @@ void optimize_planar(const Fit_options& o, const Sites& sites) {
 
   Rounds rounds(p, DDT::choice_name(o.gradients), o.gradients != Gradient_mode::given, timings);
   auto energy = [&]() { return planar_energy_value(tr, sites, gradients); };
+  Planar_triangulation kept_tr;
+  std::vector<Vector_2> kept_gradients;
+  std::optional<DDT::Gradient_estimation_status> kept_status;
+  auto save = [&]() {
+    kept_tr = tr;
+    kept_gradients = gradients;
+    kept_status = status;
+  };
+  auto restore = [&]() {
+    tr.swap(kept_tr);
+    gradients.swap(kept_gradients);
+    status = kept_status;
+  };
   auto run = [&](auto& criterion) {
     rounds.run(
         [&](std::size_t limit) {
           return DDT::optimize_triangulation_2<CGAL::Parallel_if_available_tag>(
               tr, criterion, flip_parameters(p, limit));
         },
-        energy, estimate);
+        energy, estimate, save, restore);
   };
   const Planar_row_map<double> values{&sites.values};
   const Planar_row_map<Vector_2> gradient_map{&gradients};
@@ -319,8 +347,20 @@ void optimize_mesh(const Fit_options& o, const Sites& sites) {
   const double angle = p.maximum_normal_angle ? *p.maximum_normal_angle : 180.;
 
   // Runs the rounds with the chosen mesh criterion; the energy criterion reads `values` and
-  // `gradients` (row-indexed maps: scalar or per-coordinate data).
-  auto run = [&](Rounds& rounds, auto values, auto gradients, auto energy, auto estimate) {
+  // `gradients` (row-indexed maps: scalar or per-coordinate data); `state` is what `estimate`
+  // writes, saved and restored with the mesh.
+  Mesh kept_mesh;
+  auto run = [&](Rounds& rounds, auto values, auto gradients, auto energy, auto estimate,
+                 auto&... state) {
+    std::tuple<std::decay_t<decltype(state)>...> kept_state;
+    auto save = [&]() {
+      kept_mesh = mesh;
+      kept_state = std::tie(state...);
+    };
+    auto restore = [&]() {
+      mesh = kept_mesh;
+      std::tie(state...) = kept_state;
+    };
     auto run_with = [&](auto& criterion) {
       rounds.run(
           [&](std::size_t limit) {
@@ -328,7 +368,7 @@ void optimize_mesh(const Fit_options& o, const Sites& sites) {
                 mesh, criterion,
                 DDT::parameters::maximum_normal_angle(angle, flip_parameters(p, limit)));
           },
-          energy, estimate);
+          energy, estimate, save, restore);
     };
     switch (p.criterion) {
     case Criterion::energy: {
@@ -364,7 +404,7 @@ void optimize_mesh(const Fit_options& o, const Sites& sites) {
     const std::vector<std::array<double, 3>> coordinates = coordinates_of(sites.points);
     auto energy = [&]() { return Energy_value{parametric_mesh_energy(mesh, projectors)}; };
     run(rounds, Mesh_row_map<std::array<double, 3>>{&coordinates},
-        Mesh_row_map<std::array<Vector_3, 3>>{&projectors}, energy, estimate);
+        Mesh_row_map<std::array<Vector_3, 3>>{&projectors}, energy, estimate, projectors);
     const Optimization_report report =
         rounds.report("given", min_angle_before, min_angle_degrees(sites, triangles_of(mesh)));
     fit_parametric_mesh(o, sites, mesh, "ddt", projectors, timings, report);
@@ -393,7 +433,7 @@ void optimize_mesh(const Fit_options& o, const Sites& sites) {
   Rounds rounds(p, DDT::choice_name(o.gradients), o.gradients != Gradient_mode::given, timings);
   auto energy = [&]() { return Energy_value{scalar_mesh_energy(mesh, sites, gradients)}; };
   run(rounds, Mesh_row_map<double>{&sites.values}, Mesh_row_map<Vector_3>{&gradients}, energy,
-      estimate);
+      estimate, gradients, status);
   const Optimization_report report =
       rounds.report("given", min_angle_before, min_angle_degrees(sites, triangles_of(mesh)));
   fit_scalar_mesh(o, sites, mesh, "ddt", gradients, status, timings, report);

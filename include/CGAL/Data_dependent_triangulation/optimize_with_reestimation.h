@@ -6,6 +6,7 @@
 
 #include <CGAL/Data_dependent_triangulation/Flip_statistics.h>
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -26,7 +27,7 @@ stopped early, or `maximum_rounds` passes were made.
 
 Termination: at most `maximum_rounds` passes, each of which terminates. The energy decreases
 within each pass for its gradients; across passes the gradients change, so the energy is not
-monotone across passes (the caller may compare the energies of the rounds it keeps).
+monotone across passes: `optimize_with_reestimation_keeping_best()` returns to the best pass.
 
 \tparam Optimize a callable `Flip_statistics()`
 \tparam Reestimate a callable `bool()`
@@ -48,6 +49,73 @@ std::vector<Flip_statistics> optimize_with_reestimation(Optimize optimize, Reest
       break;
   }
   return rounds;
+}
+
+/*!
+\ingroup PkgDataDependentTriangulationFlipper
+
+What `optimize_with_reestimation_keeping_best()` did.
+*/
+struct Reestimation_rounds {
+  /// the statistics of each flip pass, in order
+  std::vector<Flip_statistics> rounds;
+  /// the energy after each pass (of its triangulation with the gradients it was made with)
+  std::vector<double> energies;
+  /// the index in `rounds` of the pass whose triangulation and gradients are kept: the first one
+  /// with the lowest energy
+  std::size_t kept_round = 0;
+};
+
+/*!
+\ingroup PkgDataDependentTriangulationFlipper
+
+`optimize_with_reestimation()` that ends with the best pass instead of the last one. Re-estimated
+gradients can raise the energy (a triangulation optimized for one set of gradients is judged with
+another), so the last pass can end far above the first; this one keeps the state (triangulation
+and gradients) after the pass of lowest energy. With the energy criterion a pass never raises the
+energy of its own gradients, so the result is never above the energy of the initial triangulation
+with the initial gradients.
+
+`save()` is called after a pass that is the best so far and will be followed by another pass (so
+at most once per pass, never when one pass is made); `restore()` is called once at the end if a
+later pass was worse. A NaN energy is never better than a number.
+
+\tparam Optimize a callable `Flip_statistics()`
+\tparam Reestimate a callable `bool()`
+\tparam Energy a callable `double()`: the energy of the current triangulation with the current
+        gradients
+\tparam Save a callable `void()`: copies the current triangulation and gradients
+\tparam Restore a callable `void()`: makes the last copy current again
+\param optimize one flip pass
+\param reestimate re-estimates the gradients on the current triangulation
+\param energy the energy after a pass
+\param save keeps a copy of the state
+\param restore returns to the copy
+\param maximum_rounds the largest number of flip passes (at least 1)
+*/
+template <class Optimize, class Reestimate, class Energy, class Save, class Restore>
+Reestimation_rounds
+optimize_with_reestimation_keeping_best(Optimize optimize, Reestimate reestimate, Energy energy,
+                                        Save save, Restore restore, std::size_t maximum_rounds) {
+  Reestimation_rounds r;
+  for (std::size_t round = 0; round < maximum_rounds; ++round) {
+    r.rounds.push_back(optimize());
+    r.energies.push_back(energy());
+    const Flip_statistics& last = r.rounds.back();
+    const bool final_round =
+        last.number_of_swaps == 0 || last.stopped_early || round + 1 == maximum_rounds;
+    const double e = r.energies.back(), best = r.energies[r.kept_round];
+    if (round == 0 || e < best || (std::isnan(best) && !std::isnan(e))) {
+      r.kept_round = round;
+      if (!final_round)
+        save();
+    }
+    if (final_round || !reestimate())
+      break;
+  }
+  if (!r.rounds.empty() && r.kept_round + 1 != r.rounds.size())
+    restore();
+  return r;
 }
 
 } // namespace Data_dependent_triangulation
