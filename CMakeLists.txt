@@ -117,7 +117,7 @@ function(ddt_setup_target target)
   endif()
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${target} PRIVATE -Wall -Wextra)
-    if(DDT_SANITIZE)
+    if(DDT_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       # GCC 12 reports false maybe-uninitialized warnings inside Boost's optional under ASan.
       target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
     endif()

@@ -9,6 +9,11 @@ foreach(source IN LISTS DDT_EXAMPLE_SOURCES)
   # The bundled default input of the examples that read a file.
   target_compile_definitions(example_${name} PRIVATE DDT_EXAMPLE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   ddt_setup_target(example_${name})
+  # In Release the examples are compiled at -O1 (with NDEBUG), as the tests are: they are for
+  # reading and run on small bundled inputs (ctest: at most 0.05 s each), and the heaviest one
+  # compiles in 59 s of CPU instead of 88 s at -O3 (measured 2026-12-25, g++ 12, 2-core machine).
+  # Real data go through the ddt program, which stays at -O3.
+  target_compile_options(example_${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   # Examples run on their bundled default input, so ctest keeps them working.
   if(DDT_BUILD_TESTS)
     add_test(NAME example_${name} COMMAND example_${name}

@@ -25,6 +25,10 @@ pybind11_add_module(_ddt MODULE NO_EXTRAS
 target_link_libraries(_ddt PRIVATE CGAL::Data_dependent_triangulation ddt_instantiations)
 ddt_setup_target(_ddt)
 target_compile_definitions(_ddt PRIVATE DDT_VERSION="${PROJECT_VERSION}")
+# DDT_UNITY_BUILD: the five sources in one translation unit share pybind11's, CGAL's and the
+# triangulation's instantiations: 90 s of CPU to compile instead of about 150 s in five (measured
+# 2026-12-25, Release, g++ 12, the 2-core machine), 3.4 GB at its peak.
+set_target_properties(_ddt PROPERTIES UNITY_BUILD ${DDT_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 0)
 set_target_properties(_ddt PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${DDT_PYTHON_PACKAGE_DIR})
 # the pure-Python part, copied next to the extension whenever it changes
 file(GLOB DDT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ddt/*.py)

@@ -3,7 +3,9 @@
 # manual (doxygen, graphviz; libjs-mathjax: MathJax 2 for the formulas, read offline).
 # Idempotent: if everything is already installed it returns immediately without touching apt.
 #   install_dependencies.sh          what the build, tests and benchmarks need
-#   install_dependencies.sh --fuzz   that, plus clang-14 and libFuzzer (scripts/run_fuzz.sh)
+#   install_dependencies.sh --sanitize   that, plus clang-14 and its sanitizer runtimes
+#                                        (scripts/run_tests.sh --sanitize)
+#   install_dependencies.sh --fuzz       that, plus libFuzzer (scripts/run_fuzz.sh)
 set -euo pipefail
 
 packages=(
@@ -14,9 +16,12 @@ packages=(
   python3-dev pybind11-dev python3-pytest
   doxygen graphviz libjs-mathjax
 )
-if [[ "${1:-}" == "--fuzz" ]]; then
-  packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)
-fi
+case "${1:-}" in
+  --sanitize) packages+=(clang-14 libclang-rt-14-dev) ;;
+  --fuzz) packages+=(clang-14 libclang-rt-14-dev libfuzzer-14-dev) ;;
+  "") ;;
+  *) echo "usage: $0 [--sanitize|--fuzz]" >&2; exit 2 ;;
+esac
 
 missing=()
 for pkg in "${packages[@]}"; do

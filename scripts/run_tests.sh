@@ -2,8 +2,8 @@
 # The project's test command (see README):
 #   scripts/run_tests.sh             Release build in build/, everything built, the manual built
 #                                    (target doc, fails on any Doxygen warning), ctest run
-#   scripts/run_tests.sh --sanitize  ASan+UBSan build in build-asan/, the whole suite and ddt; set
-#                                    DDT_SANITIZE_TEST_REGEX to restrict ctest (-R)
+#   scripts/run_tests.sh --sanitize  ASan+UBSan build (Clang 14) in build-asan/, the whole suite
+#                                    and ddt; set DDT_SANITIZE_TEST_REGEX to restrict ctest (-R)
 #   scripts/run_tests.sh --sanitize --ci-subset
 #                                    the same with only the test files that CI runs under the
 #                                    sanitizers (DDT_SANITIZER_SUBSET in test/CMakeLists.txt)
@@ -22,7 +22,11 @@ for arg in "$@"; do
 done
 if [[ $subset == ON ]] && ((!sanitize)); then usage; fi
 
-bash scripts/install_dependencies.sh
+if ((sanitize)); then
+  bash scripts/install_dependencies.sh --sanitize
+else
+  bash scripts/install_dependencies.sh
+fi
 
 ctest_args=(--output-on-failure -j2)
 # Unity batches (DDT_UNITY_BUILD) compile the CGAL instantiations that the test files (and the
@@ -33,7 +37,11 @@ if ((sanitize)); then
   build=build-asan
   # Debug keeps CGAL's preconditions and assertions on (Release tests run without them); -O1 -g1
   # because CGAL-heavy test files take several times longer to compile at -O2 -g under ASan.
-  bash scripts/configure.sh "$build" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" -DDDT_SANITIZE=ON \
+  # Clang, not the Release build's GCC: a second compiler's warnings and sanitizers, and a cold
+  # build of the CI subset in 148 s instead of about 265 s (248 s of CPU against 423 s, measured
+  # 2026-12-25 on the 2-core machine, the same flags and sources).
+  bash scripts/configure.sh "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Debug \
+    "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" -DDDT_SANITIZE=ON \
     -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE -DDDT_SANITIZER_SUBSET=$subset \
     "${common_args[@]}" -DDDT_BUILD_EXAMPLES=OFF -DDDT_BUILD_BENCHMARKS=OFF
   export ASAN_OPTIONS=detect_leaks=1

@@ -503,7 +503,7 @@ TEST_F(FiniteResultsCli, ExtremeCoordinateScalesGiveFiniteResultsAndRightOutside
     // independent exact point-in-hull test.
     std::vector<Epick::Point_2> hull;
     CGAL::convex_hull_2(s.points.begin(), s.points.end(), std::back_inserter(hull));
-    std::size_t outside = 0, nan = 0;
+    std::size_t outside = 0;
     const auto rows = read_rows(path("grid.csv"));
     ASSERT_EQ(rows.size(), 81u);
     for (const auto& row : rows) {
@@ -511,7 +511,6 @@ TEST_F(FiniteResultsCli, ExtremeCoordinateScalesGiveFiniteResultsAndRightOutside
       const bool out =
           CGAL::bounded_side_2(hull.begin(), hull.end(), q, Epick()) == CGAL::ON_UNBOUNDED_SIDE;
       outside += out;
-      nan += std::isnan(row[2]);
       EXPECT_EQ(out, std::isnan(row[2])) << "scale " << scale << " at " << q;
       if (!out) {
         const double x = row[0] / scale, y = row[1] / scale;

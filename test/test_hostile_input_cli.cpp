@@ -408,8 +408,17 @@ TEST_F(Hostile_input, outputs_beyond_the_limit_are_refused_unless_asked_for) {
   EXPECT_FALSE(has_partial_files(dir_));
 }
 
-TEST_F(Hostile_input, out_of_memory_is_an_input_error_that_leaves_no_partial_output) {
+// GCC defines __SANITIZE_ADDRESS__ under -fsanitize=address, Clang has __has_feature instead.
 #if defined(__SANITIZE_ADDRESS__)
+#define DDT_TEST_UNDER_ADDRESS_SANITIZER
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DDT_TEST_UNDER_ADDRESS_SANITIZER
+#endif
+#endif
+
+TEST_F(Hostile_input, out_of_memory_is_an_input_error_that_leaves_no_partial_output) {
+#if defined(DDT_TEST_UNDER_ADDRESS_SANITIZER)
   GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit this test sets";
 #else
   // 400 MB of address space cannot hold a mesh of 10^8 triangles: std::bad_alloc in the sampling

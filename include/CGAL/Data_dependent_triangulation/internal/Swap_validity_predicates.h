@@ -142,14 +142,20 @@ template <class K> struct Mesh_swap_tests_impl {
     return CGAL::cross_product(q - p, r - p);
   }
 
+  // Conjunction and disjunction that evaluate both sides: with interval arithmetic result_type is
+  // Uncertain<bool>, whose & and | keep the uncertainty (CGAL's convention); through these
+  // functions the plain-bool instantiation does not trip Clang's -Wbitwise-instead-of-logical.
+  static result_type both(result_type p, result_type q) { return p & q; }
+  static result_type either(result_type p, result_type q) { return p | q; }
+
   // u . v >= c |u| |v|, decided by squaring with the signs taken apart.
   static result_type angle_within(const Vector_3& u, const Vector_3& v, const FT& c) {
     const FT uv = u * v;
     const FT right_squared = c * c * (u * u) * (v * v);
     if (c >= FT(0)) // then u . v must be non-negative and (u . v)^2 >= c^2 |u|^2 |v|^2
-      return (uv >= FT(0)) & (uv * uv >= right_squared);
+      return both(uv >= FT(0), uv * uv >= right_squared);
     // c < 0: holds if u . v >= 0, otherwise iff (u . v)^2 <= c^2 |u|^2 |v|^2
-    return (uv >= FT(0)) | (uv * uv <= right_squared);
+    return either(uv >= FT(0), uv * uv <= right_squared);
   }
 
   // The swap of a-b in (a, b, c), (b, a, d) keeps the orientation of the old pair: each new
@@ -159,7 +165,7 @@ template <class K> struct Mesh_swap_tests_impl {
                            const Point_3& d) const {
       const Vector_3 n0 = normal(a, b, c), n1 = normal(b, a, d);
       const Vector_3 n2 = normal(a, d, c), n3 = normal(b, c, d);
-      return (n2 * n0 > FT(0)) & (n2 * n1 > FT(0)) & (n3 * n0 > FT(0)) & (n3 * n1 > FT(0));
+      return both(both(n2 * n0 > FT(0), n2 * n1 > FT(0)), both(n3 * n0 > FT(0), n3 * n1 > FT(0)));
     }
   };
 
@@ -172,7 +178,7 @@ template <class K> struct Mesh_swap_tests_impl {
     result_type operator()(const Point_3& a, const Point_3& b, const Point_3& c,
                            const Point_3& d) const {
       const Vector_3 n1 = normal(b, a, d), n2 = normal(a, d, c), n3 = normal(b, c, d);
-      return (n2 * n1 > FT(0)) & (n3 * n1 > FT(0)) & (n2 * n3 > FT(0));
+      return both(both(n2 * n1 > FT(0), n3 * n1 > FT(0)), n2 * n3 > FT(0));
     }
   };
 
