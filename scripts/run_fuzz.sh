@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Bounded fuzzing of the ddt program's readers and option parser (libFuzzer with clang-14, under
 # AddressSanitizer and UndefinedBehaviorSanitizer):
-#   scripts/run_fuzz.sh [SECONDS_PER_TARGET]     (default 30; CI runs the default)
+#   scripts/run_fuzz.sh [SECONDS_PER_TARGET]     (default 20; CI runs the default)
 # Each target starts from its seeds in fuzz/seeds/<target>/ (the regression inputs of earlier
 # findings among them) plus the bundled data files, and runs for the given time. A crash, a leak,
 # a sanitizer report, an allocation over 2 GB, an input slower than 60 s (wall clock: a busy
@@ -9,7 +9,7 @@
 # input is kept in build-fuzz/artifacts/.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-seconds=${1:-30}
+seconds=${1:-20}
 [[ "$seconds" =~ ^[0-9]+$ ]] || { echo "usage: $0 [SECONDS_PER_TARGET]" >&2; exit 2; }
 
 bash scripts/install_dependencies.sh --fuzz

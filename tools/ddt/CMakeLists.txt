@@ -11,9 +11,13 @@ find_package(Boost REQUIRED COMPONENTS program_options)
 add_executable(ddt ${DDT_TOOL_SOURCES})
 target_link_libraries(ddt PRIVATE CGAL::Data_dependent_triangulation ddt_instantiations
                       Boost::program_options)
-target_precompile_headers(ddt PRIVATE ddt_pch.h)
 # DDT_UNITY_BUILD: every file but reconstruct shares one translation unit (and their
-# instantiations); reconstruct, the most expensive file, compiles in parallel on its own.
+# instantiations); reconstruct, the most expensive file, compiles in parallel on its own. The
+# precompiled header pays only for many translation units: with two it cost more than it saved
+# (g++ 12, Release: 20 s to build, about 5 s saved in each unity file; measured 2026-12-25).
+if(NOT DDT_UNITY_BUILD)
+  target_precompile_headers(ddt PRIVATE ddt_pch.h)
+endif()
 set_target_properties(ddt PROPERTIES UNITY_BUILD ${DDT_UNITY_BUILD} UNITY_BUILD_MODE GROUP)
 foreach(source ${DDT_TOOL_SOURCES})
   get_filename_component(name ${source} NAME_WE)
