@@ -284,12 +284,14 @@ TEST(GradientGlobalEnergy, LinearDataOnHullSlivers) {
   EXPECT_LT(d.max_gradient_error(linear), 1e-2);
 }
 
+// The plain estimate (every face with weight 1) minimises the spline's thin-plate energy.
 template <class K>
 void check_global_energy_is_minimal(std::size_t n, int perturbations) {
   Planar_data<K> d(n, 32, quadratic);
   for (auto v : d.tr.finite_vertex_handles())
     d.value_storage[v] = quadratic.value(d.x(v), d.y(v)) + 0.3 * std::sin(5 * d.x(v) * d.y(v));
-  ASSERT_EQ(DDT::estimate_gradients_global_energy(d.tr, d.values, d.gradients),
+  ASSERT_EQ(DDT::estimate_gradients_global_energy(d.tr, d.values, d.gradients,
+                                                  DDT::parameters::sliver_circle_ratio(0)),
             Gradient_estimation_status::ok);
   const auto best = d.gradient_storage;
   const double e_best = d.energy(best);
@@ -335,7 +337,8 @@ TEST(GradientGlobalEnergy, DoesNotReproduceQuadraticsButLowersTheirEnergy) {
   // (q_xx^2 + 2 q_xy^2 + q_yy^2) x area, which the exact gradients attain (CT reproduces
   // quadratics).
   Planar_data<Epick> d(200, 34, quadratic);
-  ASSERT_EQ(DDT::estimate_gradients_global_energy(d.tr, d.values, d.gradients),
+  ASSERT_EQ(DDT::estimate_gradients_global_energy(d.tr, d.values, d.gradients,
+                                                  DDT::parameters::sliver_circle_ratio(0)),
             Gradient_estimation_status::ok);
   double area = 0;
   for (auto f : d.tr.finite_face_handles()) area += CGAL::to_double(d.tr.triangle(f).area());
@@ -344,6 +347,108 @@ TEST(GradientGlobalEnergy, DoesNotReproduceQuadraticsButLowersTheirEnergy) {
   EXPECT_NEAR(d.energy(d.exact_gradients(quadratic)), analytic, 1e-9 * analytic);
   EXPECT_LT(d.energy(d.gradient_storage), analytic * (1 - 1e-6));
   EXPECT_GT(d.max_gradient_error(quadratic), 1e-3);
+}
+
+TEST(GradientGlobalEnergy, CircleRatioOfKnownTriangles) {
+  namespace I = DDT::internal;
+  EXPECT_NEAR(I::circle_ratio({{{{0, 0}}, {{1, 0}}, {{0.5, std::sqrt(3.0) / 2}}}}), 0.5, 1e-15);
+  // right isosceles: r = (2 - sqrt 2) / 2, R = sqrt 2 / 2
+  EXPECT_NEAR(I::circle_ratio({{{{0, 0}}, {{1, 0}}, {{0, 1}}}}), std::sqrt(2.0) - 1, 1e-15);
+  // the ratio does not depend on the size or the position
+  EXPECT_NEAR(I::circle_ratio({{{{1e6, 3}}, {{1e6 + 1e-3, 3}}, {{1e6, 3 + 1e-3}}}}),
+              std::sqrt(2.0) - 1, 1e-9);
+  EXPECT_EQ(I::circle_ratio({{{{0, 0}}, {{1, 0}}, {{2, 0}}}}), 0.0);
+}
+
+/// The energy with every face of circle ratio below `threshold` weighted by (ratio / threshold)^3,
+/// summed from the spline's own per-face energies (not from the estimator's energy forms).
+template <class Data, class Gradients>
+double weighted_energy(const Data& d, const Gradients& g, double threshold) {
+  typedef boost::associative_property_map<std::map<typename Data::Vertex_handle, Epick::Vector_2>>
+      Map;
+  Gradients copy = g;
+  DDT::Clough_tocher_interpolant_2<typename Data::Triangulation, decltype(d.values), Map> s(
+      d.tr, d.values, Map(copy));
+  const DDT::Clough_tocher_spline_traits_2<Epick> traits;
+  double e = 0;
+  for (auto f : d.tr.finite_face_handles()) {
+    std::array<std::array<double, 2>, 3> p;
+    for (int i = 0; i < 3; ++i)
+      p[i] = {{Data::x(f->vertex(i)), Data::y(f->vertex(i))}};
+    const double ratio = DDT::internal::circle_ratio(p);
+    const double w = ratio < threshold ? std::pow(ratio / threshold, 3) : 1.0;
+    e += w * traits.compute_thin_plate_energy_object()(f->vertex(0)->point(), f->vertex(1)->point(),
+                                                       f->vertex(2)->point(), s.coefficients(f));
+  }
+  return e;
+}
+
+TEST(GradientGlobalEnergy, SliverWeightedEstimateMinimisesTheWeightedEnergy) {
+  Planar_data<Epick> d(300, 35, quadratic);
+  for (auto v : d.tr.finite_vertex_handles())
+    d.value_storage[v] = quadratic.value(d.x(v), d.y(v)) + 0.3 * std::sin(5 * d.x(v) * d.y(v));
+  ASSERT_EQ(DDT::estimate_gradients_global_energy(d.tr, d.values, d.gradients),
+            Gradient_estimation_status::ok); // default threshold 0.01
+  const auto best = d.gradient_storage;
+  const double e_best = weighted_energy(d, best, 0.01);
+  Rng rng(36);
+  for (int trial = 0; trial < 3; ++trial)
+    for (double t : {1e-2, -1e-2}) {
+      auto g = best;
+      for (auto& entry : g)
+        entry.second = entry.second + Epick::Vector_2(rng.uniform(-1, 1), rng.uniform(-1, 1)) * t;
+      EXPECT_GT(weighted_energy(d, g, 0.01), e_best) << "t = " << t;
+    }
+  // the plain estimate has a lower plain energy and a higher weighted one
+  Planar_data<Epick> plain(300, 35, quadratic);
+  plain.value_storage.clear();
+  for (auto v : plain.tr.finite_vertex_handles())
+    plain.value_storage[v] =
+        quadratic.value(plain.x(v), plain.y(v)) + 0.3 * std::sin(5 * plain.x(v) * plain.y(v));
+  ASSERT_EQ(DDT::estimate_gradients_global_energy(plain.tr, plain.values, plain.gradients,
+                                                  DDT::parameters::sliver_circle_ratio(0)),
+            Gradient_estimation_status::ok);
+  EXPECT_LT(plain.energy(plain.gradient_storage), d.energy(best));
+  EXPECT_GT(weighted_energy(plain, plain.gradient_storage, 0.01), e_best);
+}
+
+/// Whether the default sliver weights change the estimate of `d` (they must iff `d` has a face of
+/// circle ratio below 0.01): the number of vertices whose gradient is the same bit for bit.
+void expect_weights_change_gradients_iff_slivers(Planar_data<Epick>& d, bool has_slivers) {
+  double smallest_ratio = 1;
+  for (auto f : d.tr.finite_face_handles()) {
+    std::array<std::array<double, 2>, 3> p;
+    for (int i = 0; i < 3; ++i)
+      p[i] = {{d.x(f->vertex(i)), d.y(f->vertex(i))}};
+    smallest_ratio = std::min(smallest_ratio, DDT::internal::circle_ratio(p));
+  }
+  ASSERT_EQ(smallest_ratio < 0.01, has_slivers) << smallest_ratio;
+  ASSERT_EQ(DDT::estimate_gradients_global_energy(d.tr, d.values, d.gradients),
+            Gradient_estimation_status::ok);
+  const auto weighted = d.gradient_storage;
+  ASSERT_EQ(DDT::estimate_gradients_global_energy(d.tr, d.values, d.gradients,
+                                                  DDT::parameters::sliver_circle_ratio(0)),
+            Gradient_estimation_status::ok);
+  std::size_t same = 0;
+  for (const auto& [v, g] : weighted)
+    same += (g == d.gradient_storage.at(v));
+  if (has_slivers)
+    EXPECT_LT(same, weighted.size());
+  else
+    EXPECT_EQ(same, weighted.size());
+}
+
+TEST(GradientGlobalEnergy, SliverWeightsChangeNothingWithoutSlivers) {
+  // a grid (right isosceles triangles, circle ratio sqrt 2 - 1): every weight is 1; 1000 random
+  // nodes have hull slivers
+  std::vector<std::array<double, 2>> points;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j)
+      points.push_back({{i / 11.0, j / 11.0}});
+  Planar_data<Epick> grid(points, quadratic);
+  expect_weights_change_gradients_iff_slivers(grid, false);
+  Planar_data<Epick> scattered(1000, 37, quadratic);
+  expect_weights_change_gradients_iff_slivers(scattered, true);
 }
 
 TEST(GradientGlobalEnergy, DegenerateInputs) {

@@ -124,6 +124,7 @@ struct neighbour_search_t {};
 struct convergence_tolerance_t {};
 struct number_of_rings_t {};
 struct tangent_plane_fit_t {};
+struct sliver_circle_ratio_t {};
 } // namespace internal_np
 
 namespace parameters {
@@ -145,6 +146,13 @@ CGAL_DDT_PACKAGE_PARAMETER(number_of_rings, std::size_t)
 /// Named parameter of `estimate_gradients_tangent_plane()`: the fitted model (default
 /// `Tangent_plane_fit::quadratic`).
 CGAL_DDT_PACKAGE_PARAMETER(tangent_plane_fit, Tangent_plane_fit)
+/// \ingroup PkgDataDependentTriangulationGradients
+/// Named parameter of `estimate_gradients_global_energy()`: a face whose circle ratio (inradius
+/// over circumradius, 1/2 for an equilateral triangle) is below this value enters the energy that
+/// chooses the gradients with a weight that shrinks with its ratio, so that hull slivers no longer
+/// dominate it (default 0.01, matplotlib's `TriAnalyzer` threshold; 0: every face with weight 1,
+/// the plain minimum-energy estimate).
+CGAL_DDT_PACKAGE_PARAMETER(sliver_circle_ratio, double)
 
 } // namespace parameters
 

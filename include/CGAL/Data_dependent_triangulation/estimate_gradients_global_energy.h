@@ -109,12 +109,24 @@ Gradient_estimation_status solve_directly(const SparseMatrix& system, const Vect
                                          : Gradient_estimation_status::singular_system;
 }
 
-/// One finite face's vertex numbers, energy form and linear interpolant's gradient.
+/// One finite face's vertex numbers, energy form and linear interpolant's gradient, and its
+/// circle ratio.
 struct Face_energy {
   std::array<std::size_t, 3> id;
   Eigen::Matrix<double, 6, 6> form;
   std::array<double, 2> a;
+  double circle_ratio;
 };
+
+/// Inradius over circumradius of the triangle p: 1/2 for an equilateral triangle, 0 for a
+/// degenerate one. With r = 2A / (a + b + c) and R = abc / (4A): r / R = 8 A^2 / ((a + b + c) abc).
+inline double circle_ratio(const std::array<std::array<double, 2>, 3>& p) {
+  auto length = [&](int i, int j) { return std::hypot(p[j][0] - p[i][0], p[j][1] - p[i][1]); };
+  const double a = length(1, 2), b = length(0, 2), c = length(0, 1);
+  const double twice_area = std::abs((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) -
+                                     (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]));
+  return 2 * twice_area * twice_area / ((a + b + c) * a * b * c);
+}
 
 /// The faces' energies in iteration order (computed in parallel with ConcurrencyTag: the forms
 /// are most of the assembly); empty if a face is degenerate once rounded to double.
@@ -140,6 +152,7 @@ std::vector<Face_energy> face_energies(const Triangulation& tr,
               0.0)
             return Gradient_estimation_status::singular_system;
           face.form = clough_tocher_energy_form(p);
+          face.circle_ratio = circle_ratio(p);
           face.a = linear_interpolant_gradient(
               p, {{data.values[face.id[0]], data.values[face.id[1]], data.values[face.id[2]]}});
         }
@@ -148,6 +161,16 @@ std::vector<Face_energy> face_energies(const Triangulation& tr,
   if (status != Gradient_estimation_status::ok)
     faces.clear();
   return faces;
+}
+
+/// Scales the form of every face whose circle ratio is below `threshold` by (ratio / threshold)^3.
+/// The forms are scale-invariant and grow like ratio^-3 on needles (|Q| 2.3e6 at height 1e-2 of a
+/// unit base, 2.3e18 at 1e-6), like ratio^-1.5 on caps: the weight bounds a needle's form near the
+/// threshold's and makes a cap's vanish, and is continuous in the points (1 at the threshold).
+inline void weight_slivers(std::vector<Face_energy>& faces, double threshold) {
+  for (Face_energy& face : faces)
+    if (face.circle_ratio < threshold)
+      face.form *= std::pow(face.circle_ratio / threshold, 3);
 }
 
 /// sum Q_f, from the faces' forms in face order.
@@ -185,11 +208,20 @@ Eigen::VectorXd energy_right_hand_side(const std::vector<Face>& faces, std::size
 \ingroup PkgDataDependentTriangulationGradients
 
 Estimates the vertex gradients of a planar triangulation that minimise the total thin-plate energy
-of the reduced Clough-Tocher spline (`Clough_tocher_interpolant_2`) for the given values, the
-`min_E` estimate of matplotlib's `CubicTriInterpolator` (there with its own HCT element and
-energy). The energy is a quadratic form in the 2n gradient components,
-summed over faces as E_f = (g_f - a_f)^T Q_f (g_f - a_f), with a_f the gradient of the face's
-linear interpolant and Q_f a 6x6 form obtained by polarisation of the element's exact energy
+of the reduced Clough-Tocher spline (`Clough_tocher_interpolant_2`) for the given values, with
+slivers weighted down: with `parameters::sliver_circle_ratio(0)` this is the `min_E` estimate of
+matplotlib's `CubicTriInterpolator` (there with its own HCT element and energy).
+
+Why the weights: the energy form of a face does not depend on its size but grows like the cube of
+the inverse circle ratio on a needle, so on scattered nodes a few hull slivers (circle ratios of
+1e-4 to 1e-8) outweigh every other face, and the minimiser bends the gradients at their vertices
+to flatten them: on 1000 random nodes the plain estimate was 4000 times less accurate than local
+fits (SSE/SSM 0.037 against 9e-6 inside the hull, F1-F10). A face whose circle ratio rho is below
+the threshold rho0 (default 0.01) enters with weight (rho / rho0)^3; the same study gives 6.4e-6.
+On node sets without such faces (grids) nothing changes. The energy is a quadratic form in the 2n
+gradient components, summed over faces as E_f = (g_f - a_f)^T Q_f (g_f - a_f), with a_f the gradient
+of the face's linear interpolant and Q_f a 6x6 form obtained by polarisation of the element's exact
+energy
 (`internal::clough_tocher_energy_form()`); the minimiser solves the sparse symmetric positive
 definite system (sum Q_f) g = sum Q_f a_f, factorised by `Eigen::SimplicialLDLT` (a
 direct solver with AMD ordering: no iteration that can stall, unlike matplotlib's PCG at 10^4 to
@@ -214,7 +246,16 @@ in iteration order, a deterministic ordering and factorisation).
 \param tr the triangulation
 \param values the data values
 \param gradients receives one gradient per finite vertex
-\param np no named parameter yet
+\param np optional named parameters:
+\cgalNamedParamsBegin
+  \cgalParamNBegin{sliver_circle_ratio}
+    \cgalParamDescription{faces whose inradius over circumradius is below this value are weighted
+      by (ratio / value)^3 in the energy}
+    \cgalParamType{`double`}
+    \cgalParamDefault{0.01; 0 weights every face by 1}
+    \cgalParamExtra{`Data_dependent_triangulation::parameters::sliver_circle_ratio()`}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
 
 \return `ok`; `too_few_neighbours` when the triangulation's dimension is below 2 (zero gradients
         are written); `singular_system` when the factorisation fails or a pivot is not
@@ -231,7 +272,6 @@ Gradient_estimation_status
 estimate_gradients_global_energy(const Triangulation& tr, const ValueMap& values,
                                  GradientMap gradients,
                                  const NamedParameters& np = CGAL::parameters::default_values()) {
-  CGAL_USE(np);
   internal::check_concurrency_tag<ConcurrencyTag>();
   const internal::Indexed_vertices<Triangulation> data(tr, values);
   const std::size_t n = data.size();
@@ -243,12 +283,15 @@ estimate_gradients_global_energy(const Triangulation& tr, const ValueMap& values
     write_zero();
     return Gradient_estimation_status::too_few_neighbours;
   }
-  const std::vector<internal::Face_energy> faces =
-      internal::face_energies<ConcurrencyTag>(tr, data);
+  std::vector<internal::Face_energy> faces = internal::face_energies<ConcurrencyTag>(tr, data);
   if (faces.empty()) { // a face is degenerate once rounded to double: it has no element
     write_zero();
     return Gradient_estimation_status::singular_system;
   }
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  internal::weight_slivers(
+      faces, choose_parameter(get_parameter(np, internal_np::sliver_circle_ratio_t()), 0.01));
   const Eigen::SparseMatrix<double> system = internal::energy_system(faces, n);
   const Eigen::VectorXd rhs = internal::energy_right_hand_side(faces, n);
   Eigen::VectorXd g;
