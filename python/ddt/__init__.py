@@ -78,7 +78,8 @@ class CloughTocher2DInterpolator:
         How to estimate missing gradients: ``"global-curvature"`` (the default) minimizes the
         curvature of the spline over the whole triangulation (Nielson 1983), as SciPy does, solved
         to convergence; ``"local"`` fits weighted quadratics to nearby points (Renka 1984);
-        ``"global-energy"`` minimizes the thin-plate energy of the Clough-Tocher spline itself.
+        ``"global-energy"`` minimizes the thin-plate energy of the Clough-Tocher spline itself,
+        with hull slivers (circle ratio below 0.01) weighted down.
     triangulation : "delaunay", "ddt" or (t, 3) array of int
         The Delaunay triangulation; a data-dependent one (edge swaps from the Delaunay
         triangulation that lower ``criterion``, decided exactly; one value column only); or the
