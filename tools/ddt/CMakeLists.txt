@@ -13,8 +13,9 @@ target_link_libraries(ddt PRIVATE CGAL::Data_dependent_triangulation ddt_instant
                       Boost::program_options)
 # DDT_UNITY_BUILD: every file but reconstruct shares one translation unit (and their
 # instantiations); reconstruct, the most expensive file, compiles in parallel on its own. The
-# precompiled header pays only for many translation units: with two it cost more than it saved
-# (g++ 12, Release: 20 s to build, about 5 s saved in each unity file; measured 2026-12-25).
+# precompiled header pays only for many translation units: with these two it is about even (g++ 12,
+# Release, measured 2026-12-25: 15 s of CPU to build it, 8 s saved on the fit file, 64.6 s against
+# 72.6 s), so the unity build goes without it.
 if(NOT DDT_UNITY_BUILD)
   target_precompile_headers(ddt PRIVATE ddt_pch.h)
 endif()
