@@ -1250,8 +1250,8 @@ TEST_F(DdtCli, OtherPlanarCriteriaRun) {
 }
 
 // Minimum-curvature gradients re-estimated on Renka and Brown's set 1 raise the energy after the
-// first round (the gradients at the vertices of a hull sliver change): the run keeps the round of
-// lowest energy, and ends where a run stopped after that round ends.
+// first round: the run keeps the round of lowest energy, and ends where a run stopped after that
+// round ends.
 TEST_F(DdtCli, ReestimationKeepsTheRoundOfLowestEnergy) {
   const std::string input = data("franke_100.csv");
   write_without_gradients(input, path("xyf.csv"), false);

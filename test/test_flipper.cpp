@@ -49,6 +49,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -755,6 +756,23 @@ struct Scripted_rounds {
         maximum_rounds);
   }
 };
+
+TEST(Flipper_2, saved_state_restores_the_objects_of_the_last_save) {
+  std::vector<int> v{1, 2};
+  std::string s = "a";
+  DDT::Saved_state<std::vector<int>, std::string> kept(v, s);
+  kept.save();
+  v.push_back(3);
+  s = "b";
+  kept.restore();
+  EXPECT_EQ(v, (std::vector<int>{1, 2}));
+  EXPECT_EQ(s, "a");
+  v = {4};
+  kept.save();
+  v.clear();
+  kept.restore();
+  EXPECT_EQ(v, std::vector<int>{4});
+}
 
 TEST(Flipper_2, reestimation_keeps_the_first_round_of_lowest_energy) {
   const double nan = std::numeric_limits<double>::quiet_NaN();

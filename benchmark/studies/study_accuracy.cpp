@@ -112,9 +112,7 @@ void run_clough_tocher(const Problem& p, Row& row, const std::string& gradients,
   if (optimize) {
     DDT::Thin_plate_energy_criterion_2<Epick, decltype(values), decltype(gradient_map)> criterion(
         values, gradient_map);
-    Triangulation kept_tr;
-    std::vector<Vector> kept_g;
-    std::string kept_status;
+    DDT::Saved_state kept(tr, g, row.status);
     const DDT::Reestimation_rounds r = DDT::optimize_with_reestimation_keeping_best(
         [&]() { return DDT::optimize_triangulation_2(tr, criterion); },
         [&]() {
@@ -126,17 +124,7 @@ void run_clough_tocher(const Problem& p, Row& row, const std::string& gradients,
                                                   decltype(gradient_map)>(tr, values, gradient_map)
               .thin_plate_energy();
         },
-        [&]() {
-          kept_tr = tr;
-          kept_g = g;
-          kept_status = row.status;
-        },
-        [&]() {
-          tr.swap(kept_tr);
-          g.swap(kept_g);
-          row.status = kept_status;
-        },
-        gradients == "exact" ? 1 : 3);
+        [&]() { kept.save(); }, [&]() { kept.restore(); }, gradients == "exact" ? 1 : 3);
     for (const DDT::Flip_statistics& s : r.rounds)
       row.swaps += s.number_of_swaps;
     row.rounds = r.rounds.size();

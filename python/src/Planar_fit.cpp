@@ -234,19 +234,9 @@ template <class Criterion> void Planar_fit::run_rounds(Criterion& criterion) {
     estimate_gradients();
     return true;
   };
-  Planar_triangulation kept_tr;
-  std::vector<std::vector<Vector_2>> kept_gradients;
-  std::vector<DDT::Gradient_estimation_status> kept_status;
-  auto save = [&] {
-    kept_tr = tr_;
-    kept_gradients = gradients_;
-    kept_status = status_;
-  };
-  auto restore = [&] {
-    tr_.swap(kept_tr);
-    gradients_.swap(kept_gradients);
-    status_.swap(kept_status);
-  };
+  DDT::Saved_state kept(tr_, gradients_, status_);
+  auto save = [&] { kept.save(); };
+  auto restore = [&] { kept.restore(); };
   const std::size_t rounds = settings_.gradient_estimator == "given" ? 1 : settings_.reestimate;
   kept_round_ =
       DDT::optimize_with_reestimation_keeping_best(

@@ -228,7 +228,7 @@ def test_delaunay_criterion_from_any_triangulation_gives_the_delaunay_triangulat
 
 def test_reestimation_keeps_the_round_of_lowest_energy():
     # Renka and Brown's set 1 with Franke's function: the minimum-curvature gradients re-estimated
-    # after the first round raise the energy (hull slivers)
+    # after the first round raise the energy
     path = os.path.join(os.path.dirname(__file__), "..", "..", "test", "data", "franke_100.csv")
     data = np.loadtxt(path, delimiter=",", skiprows=1)
     p, values = data[:, :2], data[:, 2]

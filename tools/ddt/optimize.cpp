@@ -28,8 +28,6 @@
 #include <optional>
 #include <set>
 #include <string>
-#include <tuple>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -282,19 +280,9 @@ void optimize_planar(const Fit_options& o, const Sites& sites) {
 
   Rounds rounds(p, DDT::choice_name(o.gradients), o.gradients != Gradient_mode::given, timings);
   auto energy = [&]() { return planar_energy_value(tr, sites, gradients); };
-  Planar_triangulation kept_tr;
-  std::vector<Vector_2> kept_gradients;
-  std::optional<DDT::Gradient_estimation_status> kept_status;
-  auto save = [&]() {
-    kept_tr = tr;
-    kept_gradients = gradients;
-    kept_status = status;
-  };
-  auto restore = [&]() {
-    tr.swap(kept_tr);
-    gradients.swap(kept_gradients);
-    status = kept_status;
-  };
+  DDT::Saved_state kept(tr, gradients, status);
+  auto save = [&]() { kept.save(); };
+  auto restore = [&]() { kept.restore(); };
   auto run = [&](auto& criterion) {
     rounds.run(
         [&](std::size_t limit) {
@@ -349,18 +337,11 @@ void optimize_mesh(const Fit_options& o, const Sites& sites) {
   // Runs the rounds with the chosen mesh criterion; the energy criterion reads `values` and
   // `gradients` (row-indexed maps: scalar or per-coordinate data); `state` is what `estimate`
   // writes, saved and restored with the mesh.
-  Mesh kept_mesh;
   auto run = [&](Rounds& rounds, auto values, auto gradients, auto energy, auto estimate,
                  auto&... state) {
-    std::tuple<std::decay_t<decltype(state)>...> kept_state;
-    auto save = [&]() {
-      kept_mesh = mesh;
-      kept_state = std::tie(state...);
-    };
-    auto restore = [&]() {
-      mesh = kept_mesh;
-      std::tie(state...) = kept_state;
-    };
+    DDT::Saved_state kept(mesh, state...);
+    auto save = [&]() { kept.save(); };
+    auto restore = [&]() { kept.restore(); };
     auto run_with = [&](auto& criterion) {
       rounds.run(
           [&](std::size_t limit) {

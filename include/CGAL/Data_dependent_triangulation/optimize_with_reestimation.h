@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <cstddef>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -69,6 +71,38 @@ struct Reestimation_rounds {
 /*!
 \ingroup PkgDataDependentTriangulationFlipper
 
+Copies of the objects that a pass and a re-estimation change (a triangulation or mesh, its
+gradients, a status...), for `optimize_with_reestimation_keeping_best()`: `save()` copies them,
+`restore()` swaps the copies in (so a restored triangulation is the copy itself, in its storage
+order, and the copies then hold the replaced objects). Each `T` must be default-constructible,
+copy-assignable and swappable (CGAL's triangulations and `Surface_mesh` move in O(1)).
+
+    Saved_state<Triangulation, std::vector<Vector_2>> kept(tr, gradients);
+    optimize_with_reestimation_keeping_best(pass, reestimate, energy,
+                                            [&] { kept.save(); }, [&] { kept.restore(); }, 3);
+*/
+template <class... T> class Saved_state {
+public:
+  /// Refers to `objects`, which must outlive this.
+  explicit Saved_state(T&... objects) : objects_(objects...) {}
+  /// Copies the objects.
+  void save() { copies_ = objects_; }
+  /// Swaps the last copies with the objects.
+  void restore() { swap_all(std::index_sequence_for<T...>()); }
+
+private:
+  template <std::size_t... I> void swap_all(std::index_sequence<I...>) {
+    using std::swap;
+    (swap(std::get<I>(objects_), std::get<I>(copies_)), ...);
+  }
+
+  std::tuple<T&...> objects_;
+  std::tuple<T...> copies_;
+};
+
+/*!
+\ingroup PkgDataDependentTriangulationFlipper
+
 `optimize_with_reestimation()` that ends with the best pass instead of the last one. Re-estimated
 gradients can raise the energy (a triangulation optimized for one set of gradients is judged with
 another), so the last pass can end far above the first; this one keeps the state (triangulation
@@ -84,8 +118,9 @@ later pass was worse. A NaN energy is never better than a number.
 \tparam Reestimate a callable `bool()`
 \tparam Energy a callable `double()`: the energy of the current triangulation with the current
         gradients
-\tparam Save a callable `void()`: copies the current triangulation and gradients
-\tparam Restore a callable `void()`: makes the last copy current again
+\tparam Save a callable `void()`: copies the current triangulation and gradients (for example
+        `Saved_state::save()`)
+\tparam Restore a callable `void()`: makes the last copy current again (`Saved_state::restore()`)
 \param optimize one flip pass
 \param reestimate re-estimates the gradients on the current triangulation
 \param energy the energy after a pass
