@@ -701,14 +701,15 @@ TEST(Meshless_parameterization, default_solve_equals_colamd_lu_to_rounding) {
 }
 
 /// The former orientation pass: lazy Prim with a heap of all candidate edges.
-std::vector<int> lazy_prim_signs(const DDT::internal::Meshless_index_lists& graph,
-                                 const std::vector<std::array<double, 3>>& normals) {
+std::vector<int>
+lazy_prim_signs(const DDT::internal::Meshless_index_lists& graph,
+                const std::vector<DDT::internal::Meshless_kernel::Vector_3>& normals) {
   std::vector<int> sign(graph.size(), 0);
   std::priority_queue<std::pair<double, std::pair<std::size_t, std::size_t>>> queue;
   auto push = [&](std::size_t i) {
     for (const std::size_t* j = graph.begin(i); j != graph.end(i); ++j)
       if (sign[*j] == 0)
-        queue.push({std::abs(DDT::internal::dot(normals[i], normals[*j])), {i, *j}});
+        queue.push({std::abs(normals[i] * normals[*j]), {i, *j}});
   };
   sign[0] = 1;
   push(0);
@@ -718,7 +719,7 @@ std::vector<int> lazy_prim_signs(const DDT::internal::Meshless_index_lists& grap
     const std::size_t i = top.second.first, j = top.second.second;
     if (sign[j] != 0)
       continue;
-    sign[j] = DDT::internal::dot(normals[i], normals[j]) >= 0 ? sign[i] : -sign[i];
+    sign[j] = normals[i] * normals[j] >= 0 ? sign[i] : -sign[i];
     push(j);
   }
   return sign;
@@ -744,11 +745,11 @@ TEST(Meshless_parameterization, normal_orientation_heap_equals_lazy_prim) {
       neighbours.offsets.push_back(neighbours.items.size());
     }
     const DDT::internal::Meshless_index_lists graph = DDT::internal::symmetrized(neighbours);
-    std::vector<std::array<double, 3>> normals(n);
+    std::vector<DDT::internal::Meshless_kernel::Vector_3> normals(n);
     for (auto& v : normals) {
       const int d = rng.integer(0, 3);
       const double s = rng.integer(0, 1) ? 1 : -1;
-      v = {{s * (d == 0 ? 1. : 0.6), s * (d == 1 ? 0.8 : 0.), s * (d == 2 ? 0.8 : 0.)}};
+      v = {s * (d == 0 ? 1. : 0.6), s * (d == 1 ? 0.8 : 0.), s * (d == 2 ? 0.8 : 0.)};
     }
     ASSERT_EQ(DDT::internal::propagated_normal_signs(graph, normals),
               lazy_prim_signs(graph, normals))

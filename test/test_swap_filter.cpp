@@ -12,6 +12,8 @@
 //   stage alone. DDT_SWAP_FILTER_CASES sets the number of cases (default 200000).
 // * The certified decrease contains the exact decrease: per swap (exact rational energies) and over
 //   a whole optimization (exact energies of the initial and final triangulations).
+// * The filtered-decision pattern that every filtered criterion uses
+// (internal/Filtered_decision.h).
 
 #include <gtest/gtest.h>
 
@@ -24,14 +26,15 @@
 #include <CGAL/Data_dependent_triangulation/Delaunay_criterion_2.h>
 #include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_2.h>
 #include <CGAL/Data_dependent_triangulation/internal/Clough_tocher_energy_numerator.h>
+#include <CGAL/Data_dependent_triangulation/internal/Filtered_decision.h>
 #include <CGAL/Data_dependent_triangulation/internal/Swap_energy_double_stage.h>
+#include <CGAL/Data_dependent_triangulation/optimize_triangulation_2.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Triangulation_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-#include <CGAL/Data_dependent_triangulation/optimize_triangulation_2.h>
 
 #include <boost/property_map/function_property_map.hpp>
 
@@ -815,3 +818,49 @@ TEST(SwapFilter, EnergyEnclosureCertifiesTheEnergyBeforeAndAfter) {
 }
 
 } // namespace swap_filter_test
+
+// The one filtered-decision pattern (internal/Filtered_decision.h): a certain approximate answer
+// is returned without the exact stage; an uncertain one, or an uncertain comparison thrown inside
+// the stage, goes to the exact stage and is counted; the approximate stage runs rounding upward and
+// the caller's rounding mode is restored.
+TEST(FilteredDecision, ExactStageOnlyWhenTheApproximateStageCannotDecide) {
+  using CGAL::Data_dependent_triangulation::internal::filtered_decision;
+  typedef CGAL::Interval_nt_advanced I;
+  std::size_t failures = 0, exact_calls = 0;
+  int rounding_inside = -1;
+  const auto exact = [&] {
+    ++exact_calls;
+    EXPECT_EQ(CGAL::FPU_get_cw(), CGAL_FE_TONEAREST);
+    return CGAL::LARGER;
+  };
+
+  const auto certain = [&] {
+    rounding_inside = CGAL::FPU_get_cw();
+    return CGAL::compare(I(0, 1), I(2, 3)); // SMALLER, certainly
+  };
+  EXPECT_EQ(filtered_decision(certain, exact, &failures), CGAL::SMALLER);
+  EXPECT_EQ(rounding_inside, CGAL_FE_UPWARD);
+  EXPECT_EQ(CGAL::FPU_get_cw(), CGAL_FE_TONEAREST);
+  EXPECT_EQ(exact_calls, 0u);
+  EXPECT_EQ(failures, 0u);
+
+  const auto uncertain = [] { return CGAL::compare(I(0, 1), I(0.5, 2)); };
+  EXPECT_EQ(filtered_decision(uncertain, exact, &failures), CGAL::LARGER);
+  EXPECT_EQ(exact_calls, 1u);
+  EXPECT_EQ(failures, 1u);
+
+  const auto throwing = [] { // an uncertain comparison converted to bool throws
+    const bool below = I(0, 1) < I(0.5, 2);
+    return below ? CGAL::SMALLER : CGAL::EQUAL;
+  };
+  EXPECT_EQ(filtered_decision(throwing, exact, &failures), CGAL::LARGER);
+  EXPECT_EQ(exact_calls, 2u);
+  EXPECT_EQ(failures, 2u);
+  EXPECT_EQ(CGAL::FPU_get_cw(), CGAL_FE_TONEAREST);
+
+  // A plain answer is certain; no counter is required.
+  EXPECT_EQ(filtered_decision([] { return CGAL::EQUAL; }, exact), CGAL::EQUAL);
+  EXPECT_EQ(filtered_decision(uncertain, exact), CGAL::LARGER);
+  EXPECT_EQ(exact_calls, 3u);
+  EXPECT_EQ(failures, 2u);
+}

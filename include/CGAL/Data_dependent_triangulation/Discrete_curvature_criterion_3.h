@@ -6,6 +6,7 @@
 
 #include <CGAL/Data_dependent_triangulation/Swap_configuration.h>
 #include <CGAL/Data_dependent_triangulation/internal/Discrete_curvature.h>
+#include <CGAL/Data_dependent_triangulation/internal/Filtered_decision.h>
 #include <CGAL/FPU.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/assertions.h>
@@ -145,21 +146,15 @@ public:
   /// edge `(c, d)` does not exist
   template <class VertexHandle, class Point>
   Swap_evaluation evaluate(const Swap_configuration<VertexHandle, Point>& q) const {
-    Interval change; // after - before
-    {
-      Protect_FPU_rounding<true> upward;
-      change = cost_change<Interval>(q);
-    }
+    Interval change = Interval::largest(); // after - before
     Swap_evaluation result;
-    if (change.sup() < 0)
-      result.comparison = SMALLER;
-    else if (change.inf() > 0)
-      result.comparison = LARGER;
-    else {
-      result.comparison = EQUAL;
-      if (change.inf() != 0 || change.sup() != 0)
-        ++uncertain_;
-    }
+    // No exact stage (the costs are transcendental): what the intervals cannot decide is EQUAL.
+    result.comparison = internal::filtered_decision(
+        [&] {
+          change = cost_change<Interval>(q);
+          return CGAL::compare(change, Interval(0));
+        },
+        [] { return EQUAL; }, &filter_failures_);
     const double middle = -(change.inf() + change.sup()) / 2;
     result.approximate_decrease = std::isfinite(middle) ? middle : approximate_decrease(q);
     return result;
@@ -181,7 +176,7 @@ public:
   }
 
   /// Comparisons that the interval stage could not certify (answered `EQUAL`, no swap).
-  std::size_t number_of_filter_failures() const { return uncertain_; }
+  std::size_t number_of_filter_failures() const { return filter_failures_; }
 
   /// The global cost of the current mesh, in double (`O(size of the mesh)`).
   double global_cost() const {
@@ -390,7 +385,7 @@ private:
   Discrete_curvature_cost cost_;
   VertexPointMap vpm_;
   GeomTraits traits_;
-  mutable std::size_t uncertain_ = 0;
+  mutable std::size_t filter_failures_ = 0;
 };
 
 } // namespace Data_dependent_triangulation

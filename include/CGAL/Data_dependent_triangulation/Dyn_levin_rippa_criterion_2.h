@@ -7,6 +7,7 @@
 #include <CGAL/Data_dependent_triangulation/Choice_names.h>
 #include <CGAL/Data_dependent_triangulation/Swap_configuration.h>
 #include <CGAL/Data_dependent_triangulation/internal/Dyn_levin_rippa_costs.h>
+#include <CGAL/Data_dependent_triangulation/internal/Filtered_decision.h>
 #include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Uncertain.h>
@@ -353,11 +354,16 @@ private:
 
   Comparison_result compare(const Data<FT>& data) const {
     ++comparisons_;
-    const Uncertain<Comparison_result> first =
-        is_angle_sum() ? compare_angle_sums_in_double(data) : compare_in_intervals(data);
-    if (is_certain(first))
-      return get_certain(first);
-    ++filter_failures_;
+    return internal::filtered_decision(
+        [&] {
+          return is_angle_sum() ? compare_angle_sums_in_double(data) : compare_in_intervals(data);
+        },
+        [&] { return compare_exactly(data); }, &filter_failures_);
+  }
+
+  // The exact stage: rationals, and for ABN with l1 / l2 the MPFR enclosure of the angle sums
+  // (answering EQUAL, counted in uncertified_, if it cannot certify).
+  Comparison_result compare_exactly(const Data<FT>& data) const {
     const Data<Rational> d = to_exact_data(data);
     const Pieces<Rational> p = pieces(d);
     if (is_angle_sum()) {
@@ -373,7 +379,7 @@ private:
         ++uncertified_;
       return Comparison_result(int(s));
     }
-    return compare_exactly(d, p);
+    return compare_terms_exactly(d, p);
   }
 
   // The term of an edge without cost (hull edge, flat triangle): the term of c(e) = 0.
@@ -384,38 +390,27 @@ private:
     return {zero, zero, zero};
   }
 
+  // The approximate stages, run by filtered_decision() under Protect_FPU_rounding (an uncertain
+  // sign in the pieces throws there).
   // ABN with l1 / l2: sum (after) - sum (before) of the angle enclosures. The normals' terms are
-  // computed with intervals under Protect_FPU_rounding, the arc tangents in round-to-nearest mode
-  // (angle_bounds_in_double), the sums in Interval_nt<true> (which protects its own operations).
+  // computed with intervals, the arc tangents in round-to-nearest mode (angle_bounds_in_double),
+  // the sums in Interval_nt<true> (which protects its own operations).
   Uncertain<Comparison_result> compare_angle_sums_in_double(const Data<FT>& data) const {
-    std::array<bool, 10> edge;
-    std::array<double, 10> cross2_lo, cross2_hi, dot_lo, dot_hi;
-    {
-      Protect_FPU_rounding<true> protection;
-      try {
-        const Data<Interval> d = to_interval_data(data);
-        const Pieces<Interval> p = pieces(d);
-        edge = p.edge;
-        for (int e = 0; e < 10; ++e)
-          if (edge[e]) {
-            Interval cross2, dot;
-            normal_terms(p, e, cross2, dot);
-            cross2_lo[e] = cross2.inf();
-            cross2_hi[e] = cross2.sup();
-            dot_lo[e] = dot.inf();
-            dot_hi[e] = dot.sup();
-          }
-      } catch (Uncertain_conversion_exception&) {
-        return Uncertain<Comparison_result>::indeterminate();
-      }
-    }
+    const Data<Interval> d = to_interval_data(data);
+    const Pieces<Interval> p = pieces(d);
+    std::array<Interval, 10> cross2, dot;
+    for (int e = 0; e < 10; ++e)
+      if (p.edge[e])
+        normal_terms(p, e, cross2[e], dot[e]);
+    Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
     typedef Interval_nt<true> Protected_interval;
     Protected_interval after(0), before(0);
     for (int e = 0; e < 10; ++e) {
-      if (!edge[e])
+      if (!p.edge[e])
         continue;
       internal::Angle_bounds b;
-      if (!internal::angle_bounds_in_double(cross2_lo[e], cross2_hi[e], dot_lo[e], dot_hi[e], b))
+      if (!internal::angle_bounds_in_double(cross2[e].inf(), cross2[e].sup(), dot[e].inf(),
+                                            dot[e].sup(), b))
         return Uncertain<Comparison_result>::indeterminate();
       Protected_interval theta(b.lo, b.hi);
       if (aggregation_ == Aggregation::l2)
@@ -426,34 +421,29 @@ private:
   }
 
   Uncertain<Comparison_result> compare_in_intervals(const Data<FT>& data) const {
-    Protect_FPU_rounding<true> protection;
-    try {
-      const Data<Interval> d = to_interval_data(data);
-      const Pieces<Interval> p = pieces(d);
-      std::array<Interval, 10> value;
-      for (int e = 0; e < 10; ++e) {
-        const Term<Interval> t = p.edge[e] ? term(d, p, e) : zero_cost_term<Interval>();
-        value[e] = t.rational + t.coefficient * CGAL::sqrt(t.radicand);
-      }
-      if (aggregation_ == Aggregation::minimax) {
-        // The largest value lies in [largest lower bound, largest upper bound].
-        auto largest = [&](int first) {
-          double lo = value[first].inf(), hi = value[first].sup();
-          for (int e = first + 1; e < first + 5; ++e) {
-            lo = (std::max)(lo, value[e].inf());
-            hi = (std::max)(hi, value[e].sup());
-          }
-          return Interval(lo, hi);
-        };
-        return CGAL::compare(largest(5), largest(0));
-      }
-      Interval after(0), before(0);
-      for (int e = 0; e < 10; ++e)
-        (e < 5 ? before : after) += value[e];
-      return CGAL::compare(after, before);
-    } catch (Uncertain_conversion_exception&) {
-      return Uncertain<Comparison_result>::indeterminate();
+    const Data<Interval> d = to_interval_data(data);
+    const Pieces<Interval> p = pieces(d);
+    std::array<Interval, 10> value;
+    for (int e = 0; e < 10; ++e) {
+      const Term<Interval> t = p.edge[e] ? term(d, p, e) : zero_cost_term<Interval>();
+      value[e] = t.rational + t.coefficient * CGAL::sqrt(t.radicand);
     }
+    if (aggregation_ == Aggregation::minimax) {
+      // The largest value lies in [largest lower bound, largest upper bound].
+      auto largest = [&](int first) {
+        double lo = value[first].inf(), hi = value[first].sup();
+        for (int e = first + 1; e < first + 5; ++e) {
+          lo = (std::max)(lo, value[e].inf());
+          hi = (std::max)(hi, value[e].sup());
+        }
+        return Interval(lo, hi);
+      };
+      return CGAL::compare(largest(5), largest(0));
+    }
+    Interval after(0), before(0);
+    for (int e = 0; e < 10; ++e)
+      (e < 5 ? before : after) += value[e];
+    return CGAL::compare(after, before);
   }
 
   // sign(x - y) for x = r + c sqrt(q), y = r' + c' sqrt(q').
@@ -465,7 +455,8 @@ private:
     return Comparison_result(int(s.sign()));
   }
 
-  Comparison_result compare_exactly(const Data<Rational>& d, const Pieces<Rational>& p) const {
+  Comparison_result compare_terms_exactly(const Data<Rational>& d,
+                                          const Pieces<Rational>& p) const {
     std::array<Term<Rational>, 10> t;
     for (int e = 0; e < 10; ++e)
       t[e] = p.edge[e] ? term(d, p, e) : zero_cost_term<Rational>();

@@ -381,7 +381,7 @@ inline Meshless_status automatic_boundary(const std::vector<Meshless_kernel::Poi
   loop = loops[longest];
   other_candidates = candidates - loop.size();
   // Orientation rule: the largest coordinate of the vector area is positive.
-  const std::array<double, 3> area = vector_area(p, loop);
+  const Meshless_kernel::Vector_3 area = vector_area(p, loop);
   std::size_t largest = 0;
   for (std::size_t c = 1; c < 3; ++c)
     if (std::abs(area[c]) > std::abs(area[largest]))
@@ -480,14 +480,14 @@ inline void count_flipped_local_triangles(
     Meshless_parameterization_result& result) {
   typedef Meshless_kernel IK;
   const std::size_t n = p.size();
-  std::vector<std::array<double, 3>> normals = std::move(rings.normals);
+  std::vector<Meshless_kernel::Vector_3> normals = std::move(rings.normals);
   for (const auto& e : enlarged_rings)
     normals[e.first] = e.second.normal;
   std::vector<int> sign = propagated_normal_signs(adjacency, normals);
-  const std::array<double, 3> area = vector_area(p, loop);
+  const Meshless_kernel::Vector_3 area = vector_area(p, loop);
   double alignment = 0;
   for (std::size_t i = 0; i < n; ++i)
-    alignment += sign[i] * dot(normals[i], area);
+    alignment += sign[i] * (normals[i] * area);
   if (alignment < 0)
     for (int& s : sign)
       s = -s;

@@ -216,34 +216,32 @@ Mesh_parameterization_distortion parameterization_distortion(const TriangleMesh&
   for (auto f : faces(mesh)) {
     const auto h = halfedge(f, mesh);
     const auto v0 = source(h, mesh), v1 = target(h, mesh), v2 = target(next(h, mesh), mesh);
-    const Vector3d q[3] = {to_vector3(get(vpm, v0)), to_vector3(get(vpm, v1)),
-                           to_vector3(get(vpm, v2))};
-    const Vector3d t[3] = {to_vector3_2d(get(uv, v0)), to_vector3_2d(get(uv, v1)),
-                           to_vector3_2d(get(uv, v2))};
+    const Point3d q[3] = {to_point3(get(vpm, v0)), to_point3(get(vpm, v1)),
+                          to_point3(get(vpm, v2))};
+    const Point3d t[3] = {to_point3_2d(get(uv, v0)), to_point3_2d(get(uv, v1)),
+                          to_point3_2d(get(uv, v2))};
     for (int i = 0; i < 3; ++i) {
       const int j = (i + 1) % 3, k = (i + 2) % 3;
-      const double a3 = angle3(sub3(q[j], q[i]), sub3(q[k], q[i]));
-      const double a2 = angle3(sub3(t[j], t[i]), sub3(t[k], t[i]));
+      const double a3 = angle3(q[j] - q[i], q[k] - q[i]);
+      const double a2 = angle3(t[j] - t[i], t[k] - t[i]);
       const double e = std::abs(a2 - a3) * 180.0 / CGAL_PI;
       angle_sum += e;
       d.max_angle_distortion_deg = (std::max)(d.max_angle_distortion_deg, e);
       ++corners;
     }
-    const double area_3d = 0.5 * norm3(cross3(sub3(q[1], q[0]), sub3(q[2], q[0])));
+    const double area_3d = 0.5 * length3(CGAL::cross_product(q[1] - q[0], q[2] - q[0]));
     const double signed_uv = signed_area_2(get(uv, v0), get(uv, v1), get(uv, v2));
     // Sander et al.: partial derivatives of the linear map uv -> 3D on the triangle.
     double stretch_squared = infinity;
     if (signed_uv != 0) {
-      Vector3d ss{0, 0, 0}, st{0, 0, 0};
+      Vector3d ss = CGAL::NULL_VECTOR, st = CGAL::NULL_VECTOR;
       for (int i = 0; i < 3; ++i) {
         const int j = (i + 1) % 3, k = (i + 2) % 3;
-        for (int c = 0; c < 3; ++c) {
-          ss[c] += q[i][c] * (t[j][1] - t[k][1]);
-          st[c] += q[i][c] * (t[k][0] - t[j][0]);
-        }
+        ss = ss + (t[j].y() - t[k].y()) * (q[i] - CGAL::ORIGIN);
+        st = st + (t[k].x() - t[j].x()) * (q[i] - CGAL::ORIGIN);
       }
       const double s = 1 / (2 * signed_uv);
-      stretch_squared = 0.5 * (dot3(ss, ss) + dot3(st, st)) * s * s;
+      stretch_squared = 0.5 * (ss.squared_length() + st.squared_length()) * s * s;
     }
     data.push_back({area_3d, std::abs(signed_uv), stretch_squared});
     orientations.push_back(uv_orientation(get(uv, v0), get(uv, v1), get(uv, v2)));
@@ -694,7 +692,7 @@ int bounding_box_exponent(const TriangleMesh& mesh, VertexPointMap vpm) {
     high[c] = -low[c];
   }
   for (auto v : vertices(mesh)) {
-    const Vector3d p = to_vector3(get(vpm, v));
+    const Point3d p = to_point3(get(vpm, v));
     for (int c = 0; c < 3; ++c) {
       low[c] = (std::min)(low[c], p[c]);
       high[c] = (std::max)(high[c], p[c]);
@@ -707,7 +705,7 @@ int bounding_box_exponent(const TriangleMesh& mesh, VertexPointMap vpm) {
     return 0;
   const int e = std::ilogb(diagonal);
   for (auto v : vertices(mesh)) {
-    const Vector3d p = to_vector3(get(vpm, v));
+    const Point3d p = to_point3(get(vpm, v));
     for (int c = 0; c < 3; ++c)
       if (std::ldexp(std::ldexp(p[c], -e), e) != p[c])
         return 0;

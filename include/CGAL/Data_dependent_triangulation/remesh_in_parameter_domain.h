@@ -175,7 +175,7 @@ class Parameter_domain_locator {
 
 public:
   // uv[3 f + i] and xyz[3 f + i]: corner i of face f.
-  Parameter_domain_locator(std::vector<std::array<double, 2>> uv, std::vector<Vector3d> xyz)
+  Parameter_domain_locator(std::vector<std::array<double, 2>> uv, std::vector<Point3d> xyz)
       : m_uv(std::move(uv)), m_xyz(std::move(xyz)) {
     for (std::size_t f = 0; 3 * f < m_uv.size(); ++f)
       m_triangles.emplace_back(point(3 * f), point(3 * f + 1), point(3 * f + 2));
@@ -186,7 +186,7 @@ public:
 
   // The lifted point of (u, v) and the distance from (u, v) to the domain; the closest point of
   // the domain is lifted when (u, v) is outside.
-  Vector3d lift(double u, double v, double& distance) const {
+  Point3d lift(double u, double v, double& distance) const {
     const K::Point_3 q(u, v, 0);
     const auto closest = m_tree.closest_point_and_primitive(q);
     distance = std::sqrt(CGAL::squared_distance(q, closest.first));
@@ -203,18 +203,18 @@ public:
     for (double& wi : w)
       wi = (std::max)(wi, 0.0);
     const double sum = w[0] + w[1] + w[2];
-    Vector3d p{0, 0, 0};
+    double p[3] = {0, 0, 0};
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k)
-        p[std::size_t(k)] += w[i] / sum * m_xyz[3 * f + std::size_t(i)][std::size_t(k)];
-    return p;
+        p[k] += w[i] / sum * m_xyz[3 * f + std::size_t(i)][k];
+    return {p[0], p[1], p[2]};
   }
 
 private:
   K::Point_3 point(std::size_t i) const { return K::Point_3(m_uv[i][0], m_uv[i][1], 0); }
 
   std::vector<std::array<double, 2>> m_uv;
-  std::vector<Vector3d> m_xyz;
+  std::vector<Point3d> m_xyz;
   std::vector<K::Triangle_3> m_triangles;
   Tree m_tree;
 };
@@ -278,12 +278,12 @@ inline Planar_remesh triangle_lattice(const std::array<double, 2>& A,
   return r;
 }
 
-inline double triangle_area_3(const Vector3d& a, const Vector3d& b, const Vector3d& c) {
-  return 0.5 * norm3(cross3(sub3(b, a), sub3(c, a)));
+inline double triangle_area_3(const Point3d& a, const Point3d& b, const Point3d& c) {
+  return 0.5 * length3(CGAL::cross_product(b - a, c - a));
 }
 
 // max/min and coefficient of variation of the spatial triangle areas.
-inline void area_statistics(const Planar_remesh& r, const std::vector<Vector3d>& lifted,
+inline void area_statistics(const Planar_remesh& r, const std::vector<Point3d>& lifted,
                             double& ratio, double& variation) {
   double mn = std::numeric_limits<double>::infinity(), mx = 0, sum = 0, sum2 = 0;
   for (const auto& t : r.triangles) {
@@ -310,7 +310,7 @@ inline bool is_ccw(const std::array<double, 2>& a, const std::array<double, 2>& 
 // neighbour shrinks the triangles on that edge, so large spatial triangles shrink). A border
 // vertex other than a corner of the pattern uses its two border neighbours only, so it slides
 // along its (straight) side.
-inline void equalize_areas(Planar_remesh& r, std::vector<Vector3d>& lifted,
+inline void equalize_areas(Planar_remesh& r, std::vector<Point3d>& lifted,
                            const Parameter_domain_locator& locator, std::size_t sweeps,
                            double tolerance, std::size_t& accepted, std::size_t& rejected) {
   const std::size_t n = r.points.size();
@@ -380,7 +380,7 @@ inline void equalize_areas(Planar_remesh& r, std::vector<Vector3d>& lifted,
           }
         }
         double distance = 0;
-        Vector3d q{0, 0, 0};
+        Point3d q = CGAL::ORIGIN;
         if (valid) {
           q = locator.lift(target[0], target[1], distance);
           valid = distance <= tolerance;
@@ -405,8 +405,8 @@ inline void equalize_areas(Planar_remesh& r, std::vector<Vector3d>& lifted,
 template <class TriangleMesh, class UVMap, class VertexPointMap>
 bool parameter_domain_faces(const TriangleMesh& mesh, const UVMap& uv_map,
                             const VertexPointMap& vpm, std::vector<std::array<double, 2>>& uv,
-                            std::vector<Vector3d>& xyz,
-                            std::vector<CGAL::Orientation>& orientations, double& signed_area) {
+                            std::vector<Point3d>& xyz, std::vector<CGAL::Orientation>& orientations,
+                            double& signed_area) {
   signed_area = 0;
   for (auto f : faces(mesh)) {
     if (CGAL::halfedges_around_face(halfedge(f, mesh), mesh).size() != 3)
@@ -417,7 +417,7 @@ bool parameter_domain_faces(const TriangleMesh& mesh, const UVMap& uv_map,
     for (const auto* p : {&a, &b, &c})
       uv.push_back({CGAL::to_double(p->x()), CGAL::to_double(p->y())});
     for (auto v : {source(h, mesh), target(h, mesh), target(next(h, mesh), mesh)})
-      xyz.push_back(to_vector3(get(vpm, v)));
+      xyz.push_back(to_point3(get(vpm, v)));
     orientations.push_back(uv_orientation(a, b, c));
     signed_area += signed_area_2(a, b, c);
   }
@@ -429,7 +429,7 @@ bool parameter_domain_faces(const TriangleMesh& mesh, const UVMap& uv_map,
 /// neighbours cover their edges. Returns how many there were.
 inline std::size_t drop_degenerate_uv_triangles(const std::vector<CGAL::Orientation>& orientations,
                                                 std::vector<std::array<double, 2>>& uv,
-                                                std::vector<Vector3d>& xyz) {
+                                                std::vector<Point3d>& xyz) {
   std::size_t kept = 0, degenerate = 0;
   for (std::size_t f = 0; f < orientations.size(); ++f) {
     if (orientations[f] == CGAL::COLLINEAR) {
@@ -509,10 +509,10 @@ inline Remesh_status planar_remesh(Remesh_pattern pattern, std::size_t resolutio
 /// The planar vertices lifted by `locator`: vertices within `tolerance` of the domain are
 /// snapped (counted in `result`), the others counted in `outside` (farthest: `max_outside`).
 template <class Result>
-std::vector<Vector3d>
-lift_planar_remesh(const Parameter_domain_locator& locator, const Planar_remesh& planar,
-                   double tolerance, Result& result, std::size_t& outside, double& max_outside) {
-  std::vector<Vector3d> lifted(planar.points.size());
+std::vector<Point3d> lift_planar_remesh(const Parameter_domain_locator& locator,
+                                        const Planar_remesh& planar, double tolerance,
+                                        Result& result, std::size_t& outside, double& max_outside) {
+  std::vector<Point3d> lifted(planar.points.size());
   outside = 0;
   max_outside = 0;
   for (std::size_t i = 0; i < planar.points.size(); ++i) {
@@ -531,7 +531,7 @@ lift_planar_remesh(const Parameter_domain_locator& locator, const Planar_remesh&
 
 /// Adds the lifted remesh to `out`, its faces reversed for a clockwise uv domain.
 template <class OutputMesh>
-void add_lifted_remesh(const Planar_remesh& planar, const std::vector<Vector3d>& lifted,
+void add_lifted_remesh(const Planar_remesh& planar, const std::vector<Point3d>& lifted,
                        bool clockwise, OutputMesh& out) {
   typedef typename boost::graph_traits<OutputMesh>::vertex_descriptor out_vertex;
   typedef typename boost::property_map<OutputMesh, CGAL::vertex_point_t>::type Out_point_map;
@@ -608,7 +608,7 @@ remesh_in_parameter_domain(const TriangleMesh& mesh, UVMap uv_map, OutputMesh& o
   using CGAL::parameters::get_parameter;
   typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type Vertex_point_map;
   typedef typename boost::property_traits<Vertex_point_map>::value_type Point_3;
-  typedef internal::Vector3d Vector3d;
+  typedef internal::Point3d Point3d;
   const Vertex_point_map vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                                 get_const_property_map(CGAL::vertex_point, mesh));
   const std::size_t sweeps = choose_parameter(
@@ -628,7 +628,7 @@ remesh_in_parameter_domain(const TriangleMesh& mesh, UVMap uv_map, OutputMesh& o
 
   // The uv and 3D corners of every face, and the orientation of the uv triangles.
   std::vector<std::array<double, 2>> uv;
-  std::vector<Vector3d> xyz;
+  std::vector<Point3d> xyz;
   std::vector<CGAL::Orientation> orientations;
   double signed_area = 0;
   if (!internal::parameter_domain_faces(mesh, uv_map, vpm, uv, xyz, orientations, signed_area))
@@ -654,7 +654,7 @@ remesh_in_parameter_domain(const TriangleMesh& mesh, UVMap uv_map, OutputMesh& o
   const internal::Parameter_domain_locator locator(std::move(uv), std::move(xyz));
   std::size_t outside = 0;
   double max_outside = 0;
-  std::vector<Vector3d> lifted =
+  std::vector<Point3d> lifted =
       internal::lift_planar_remesh(locator, planar, tolerance, result, outside, max_outside);
   if (outside != 0)
     return fail(Remesh_status::point_outside_domain,
@@ -671,7 +671,7 @@ remesh_in_parameter_domain(const TriangleMesh& mesh, UVMap uv_map, OutputMesh& o
   if (pattern != Remesh_pattern::inscribed_triangle_subdivision) {
     result.cols = result.rows =
         pattern == Remesh_pattern::quad_grid ? resolution : (std::size_t(1) << resolution) + 1;
-    for (const Vector3d& p : lifted)
+    for (const Point3d& p : lifted)
       result.grid.push_back(Point_3(p[0], p[1], p[2]));
   }
   return result;

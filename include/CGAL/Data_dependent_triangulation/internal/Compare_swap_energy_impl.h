@@ -11,6 +11,7 @@
 
 #include <CGAL/Algebraic_structure_traits.h>
 #include <CGAL/Cartesian_converter.h>
+#include <CGAL/Data_dependent_triangulation/internal/Filtered_decision.h>
 #include <CGAL/Data_dependent_triangulation/internal/Swap_energy_double_stage.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/FPU.h>
@@ -306,10 +307,8 @@ Certified_swap_decrease decrease_enclosure(const std::array<FT, 4>& eta,
 // Three-stage evaluation as in CGAL::Filtered_predicate, plus the counters:
 // 1. for kernels with FT = double and `WithDoubleStage`, the double stage
 //    (Swap_energy_double_stage.h: plain double with a certified error bound);
-// 2. the interval stage under Protect_FPU_rounding, on the data localized as above; if its result
-//    is uncertain, or an uncertain comparison or sign threw (including an interval division by an
-//    interval containing zero),
-// 3. the exact stage, on the data as given.
+// 2. the interval stage, on the data localized as above, and if it cannot decide
+// 3. the exact stage, on the data as given (2 and 3 through filtered_decision()).
 // `WithDoubleStage = false` keeps the previous interval-first path (benchmarks compare both).
 template <class K, template <class> class Impl, bool WithDoubleStage = true>
 class Filtered_swap_energy_predicate {
@@ -367,41 +366,39 @@ protected:
         return r.comparison;
       }
     }
-    {
-      Protect_FPU_rounding<true> protection;
-      try {
-        const Localized_approximation<Point, Value, Gradient> x(a, b, c, d, fa, fb, fc, fd, ga, gb,
-                                                                gc, gd);
-        typedef typename Approximate_predicate::Spline_traits Traits;
-        std::array<typename Traits::FT, 4> eta, squared_area;
-        swap_energy_terms<Traits>(x.a, x.b, x.c, x.d, x.fa, x.fb, x.fc, x.fd, x.ga, x.gb, x.gc,
-                                  x.gd, eta, squared_area);
-        const auto result =
-            Approximate_predicate::compare_terms(x.a, x.b, x.c, x.d, eta, squared_area);
-        if (is_certain(result)) {
-          ++stats.number_of_interval_stage_decisions;
-          if (decrease)
-            *decrease = decrease_enclosure(eta, squared_area);
-          return get_certain(result);
-        }
-      } catch (Uncertain_conversion_exception&) {
+    const auto interval_stage = [&]() -> Uncertain<result_type> {
+      const Localized_approximation<Point, Value, Gradient> x(a, b, c, d, fa, fb, fc, fd, ga, gb,
+                                                              gc, gd);
+      typedef typename Approximate_predicate::Spline_traits Traits;
+      std::array<typename Traits::FT, 4> eta, squared_area;
+      swap_energy_terms<Traits>(x.a, x.b, x.c, x.d, x.fa, x.fb, x.fc, x.fd, x.ga, x.gb, x.gc, x.gd,
+                                eta, squared_area);
+      const auto result =
+          Approximate_predicate::compare_terms(x.a, x.b, x.c, x.d, eta, squared_area);
+      if (is_certain(result)) {
+        ++stats.number_of_interval_stage_decisions;
+        if (decrease)
+          *decrease = decrease_enclosure(eta, squared_area);
       }
-    }
-    ++stats.number_of_filter_failures;
-    const typename Stages::To_exact to_exact;
-    const auto ea = to_exact(a), eb = to_exact(b), ec = to_exact(c), ed = to_exact(d);
-    const auto efa = to_exact(fa), efb = to_exact(fb), efc = to_exact(fc), efd = to_exact(fd);
-    const auto ega = to_exact(ga), egb = to_exact(gb), egc = to_exact(gc), egd = to_exact(gd);
-    typedef typename Exact_predicate::Spline_traits Traits;
-    std::array<typename Traits::FT, 4> eta, squared_area;
-    swap_energy_terms<Traits>(ea, eb, ec, ed, efa, efb, efc, efd, ega, egb, egc, egd, eta,
-                              squared_area);
-    const result_type result = Exact_predicate::compare_terms(ea, eb, ec, ed, eta, squared_area);
-    if (decrease) {
-      Protect_FPU_rounding<true> protection;
-      *decrease = decrease_enclosure(eta, squared_area);
-    }
-    return result;
+      return result;
+    };
+    const auto exact_stage = [&] {
+      const typename Stages::To_exact to_exact;
+      const auto ea = to_exact(a), eb = to_exact(b), ec = to_exact(c), ed = to_exact(d);
+      const auto efa = to_exact(fa), efb = to_exact(fb), efc = to_exact(fc), efd = to_exact(fd);
+      const auto ega = to_exact(ga), egb = to_exact(gb), egc = to_exact(gc), egd = to_exact(gd);
+      typedef typename Exact_predicate::Spline_traits Traits;
+      std::array<typename Traits::FT, 4> eta, squared_area;
+      swap_energy_terms<Traits>(ea, eb, ec, ed, efa, efb, efc, efd, ega, egb, egc, egd, eta,
+                                squared_area);
+      const result_type result = Exact_predicate::compare_terms(ea, eb, ec, ed, eta, squared_area);
+      if (decrease) {
+        Protect_FPU_rounding<true> protection;
+        *decrease = decrease_enclosure(eta, squared_area);
+      }
+      return result;
+    };
+    return filtered_decision(interval_stage, exact_stage, &stats.number_of_filter_failures);
   }
 
 private:

@@ -88,25 +88,19 @@ template <class P> CGAL::Orientation uv_orientation(const P& a, const P& b, cons
                            Q(CGAL::to_double(c.x()), CGAL::to_double(c.y())));
 }
 
-typedef std::array<double, 3> Vector3d;
-inline Vector3d sub3(const Vector3d& a, const Vector3d& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-inline double dot3(const Vector3d& a, const Vector3d& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-inline Vector3d cross3(const Vector3d& a, const Vector3d& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline double norm3(const Vector3d& a) { return std::sqrt(dot3(a, a)); }
-// Angle between two vectors, atan2 form (accurate near 0 and pi).
+// The pipeline's 3D geometry after the mesh parameterization, in double whatever the input kernel.
+typedef CGAL::Epick::Point_3 Point3d;
+typedef CGAL::Epick::Vector_3 Vector3d;
+inline double length3(const Vector3d& a) { return std::sqrt(a.squared_length()); }
+// Angle between two vectors, atan2 form (accurate near 0 and pi, where CGAL::approximate_angle's
+// arc cosine is not).
 inline double angle3(const Vector3d& a, const Vector3d& b) {
-  return std::atan2(norm3(cross3(a, b)), dot3(a, b));
+  return std::atan2(length3(CGAL::cross_product(a, b)), a * b);
 }
-template <class P3> Vector3d to_vector3(const P3& p) {
+template <class P3> Point3d to_point3(const P3& p) {
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
 }
-template <class P2> Vector3d to_vector3_2d(const P2& p) {
+template <class P2> Point3d to_point3_2d(const P2& p) {
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), 0.0};
 }
 
@@ -127,10 +121,10 @@ sharpest_border_halfedge(const TriangleMesh& mesh, VertexPointMap vpm) {
       if (is_border(g, mesh))
         continue;
       // g ends at v inside its face: angle between (prev source - v) and (next target - v)
-      const Vector3d p = to_vector3(get(vpm, v));
-      const Vector3d a = to_vector3(get(vpm, source(g, mesh)));
-      const Vector3d b = to_vector3(get(vpm, target(next(g, mesh), mesh)));
-      sum += angle3(sub3(a, p), sub3(b, p));
+      const Point3d p = to_point3(get(vpm, v));
+      const Point3d a = to_point3(get(vpm, source(g, mesh)));
+      const Point3d b = to_point3(get(vpm, target(next(g, mesh), mesh)));
+      sum += angle3(a - p, b - p);
     }
     if (sum < best_sum) {
       best_sum = sum;

@@ -174,7 +174,7 @@ inline bool finite_positive_ring_weights(Meshless_ring_weights kind,
 struct Meshless_rings {
   Meshless_index_lists points;
   std::vector<double> weights; // parallel to points.items
-  std::vector<std::array<double, 3>> normals;
+  std::vector<Meshless_kernel::Vector_3> normals;
   std::vector<char> closed, has_weights;
 };
 
@@ -190,7 +190,7 @@ std::size_t meshless_rings(const std::vector<Meshless_kernel::Point_3>& p,
   rings.points.offsets = neighbours.offsets;
   rings.points.items.assign(neighbours.items.size(), 0);
   rings.weights.assign(kind == Meshless_ring_weights::none ? 0 : neighbours.items.size(), 0.);
-  rings.normals.assign(n, {{0., 0., 1.}});
+  rings.normals.assign(n, Meshless_kernel::Vector_3(0., 0., 1.));
   rings.closed.assign(n, 0);
   rings.has_weights.assign(n, 0);
   std::vector<std::size_t> size(n, 0);
@@ -360,8 +360,9 @@ inline std::size_t first_point_not_reaching(const Meshless_index_lists& rows,
 /// tree edge (i, j). Candidate edges are ordered by (|n_i . n_j|, i, j), largest first. An
 /// indexed heap keeps the best candidate of each point outside the tree (O(n) memory; a heap of
 /// all candidate edges would hold one entry per graph edge).
-inline std::vector<int> propagated_normal_signs(const Meshless_index_lists& graph,
-                                                const std::vector<std::array<double, 3>>& normals) {
+inline std::vector<int>
+propagated_normal_signs(const Meshless_index_lists& graph,
+                        const std::vector<Meshless_kernel::Vector_3>& normals) {
   const std::size_t n = graph.size();
   std::vector<int> sign(n, 0);
   struct Candidate {
@@ -408,7 +409,7 @@ inline std::vector<int> propagated_normal_signs(const Meshless_index_lists& grap
     for (const std::size_t* j = graph.begin(i); j != graph.end(i); ++j) {
       if (sign[*j] != 0)
         continue;
-      const Candidate c{std::abs(dot(normals[i], normals[*j])), i};
+      const Candidate c{std::abs(normals[i] * normals[*j]), i};
       const Candidate& old = best[*j];
       if (position[*j] != meshless_no_index &&
           (c.weight < old.weight || (c.weight == old.weight && c.from < old.from)))
@@ -434,7 +435,7 @@ inline std::vector<int> propagated_normal_signs(const Meshless_index_lists& grap
       heap.pop_back();
     }
     const std::size_t i = best[j].from;
-    sign[j] = dot(normals[i], normals[j]) >= 0 ? sign[i] : -sign[i];
+    sign[j] = normals[i] * normals[j] >= 0 ? sign[i] : -sign[i];
     relax_from(j);
   }
   return sign;

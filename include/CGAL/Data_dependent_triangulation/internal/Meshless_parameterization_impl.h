@@ -52,18 +52,11 @@ struct Meshless_local_ring {
   /// True when the point is strictly inside the convex hull of its projected neighbours.
   bool closed = false;
   /// Unit normal of the least-squares plane (arbitrary sign).
-  std::array<double, 3> normal{{0., 0., 1.}};
+  Meshless_kernel::Vector_3 normal{0., 0., 1.};
 };
 
-inline std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
-}
-inline double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-inline std::array<double, 3> normalized(const std::array<double, 3>& a) {
-  const double l = std::sqrt(dot(a, a));
-  return {{a[0] / l, a[1] / l, a[2] / l}};
+inline Meshless_kernel::Vector_3 normalized(const Meshless_kernel::Vector_3& a) {
+  return a / std::sqrt(a.squared_length());
 }
 
 /// Fits the least-squares plane of `center` and its `neighbors`, projects them into it and
@@ -89,11 +82,9 @@ inline bool compute_local_ring(const std::vector<Meshless_kernel::Point_3>& poin
   CGAL::linear_least_squares_fitting_3(local.begin(), local.end(), plane, centroid,
                                        CGAL::Dimension_tag<0>(), K(),
                                        CGAL::Eigen_diagonalize_traits<double, 3>());
-  const K::Vector_3 nv = plane.orthogonal_vector();
-  const K::Vector_3 bv = plane.base1();
-  const std::array<double, 3> n = normalized({{nv.x(), nv.y(), nv.z()}});
-  const std::array<double, 3> e1 = normalized({{bv.x(), bv.y(), bv.z()}});
-  const std::array<double, 3> e2 = cross(n, e1);
+  const K::Vector_3 n = normalized(plane.orthogonal_vector());
+  const K::Vector_3 e1 = normalized(plane.base1());
+  const K::Vector_3 e2 = CGAL::cross_product(n, e1);
   out.normal = n;
 
   Dt dt;
@@ -103,10 +94,9 @@ inline bool compute_local_ring(const std::vector<Meshless_kernel::Point_3>& poin
   auto hint = center_vertex->face();
   for (std::size_t a = 0; a < count; ++a) {
     const std::size_t j = neighbors[a];
-    const std::array<double, 3> d{
-        {points[j].x() - p.x(), points[j].y() - p.y(), points[j].z() - p.z()}};
+    const K::Vector_3 d = points[j] - p;
     const std::size_t before = dt.number_of_vertices();
-    const auto v = dt.insert(K::Point_2(dot(d, e1), dot(d, e2)), hint);
+    const auto v = dt.insert(K::Point_2(d * e1, d * e2), hint);
     // A neighbour projected onto an already inserted point is dropped (it cannot be in a ring).
     if (dt.number_of_vertices() != before)
       v->info() = j;
@@ -216,7 +206,9 @@ inline double tangent_of_half_angle(const std::array<double, 2>& a,
 }
 
 /// Floater's (2003) mean value weights of the origin on a closed counterclockwise ring:
-/// w_j = (tan(alpha_{j-1}/2) + tan(alpha_j/2)) / |q_j|, normalised to sum 1.
+/// w_j = (tan(alpha_{j-1}/2) + tan(alpha_j/2)) / |q_j|, normalised to sum 1. Not
+/// CGAL::Weights::mean_value_weights_2: its tan(alpha/2) = 2A / (r r' + D) cancels as the angle
+/// approaches pi (D -> -r r'), which rings of points near the local hull reach.
 inline bool mean_value_weights(const std::vector<std::array<double, 2>>& q,
                                std::vector<double>& weights) {
   const std::size_t d = q.size();
@@ -244,17 +236,12 @@ inline bool mean_value_weights(const std::vector<std::array<double, 2>>& q,
 
 /// Twice the vector area of the closed polygon `loop` of `points`: sum of (p_k - p_0) x
 /// (p_k+1 - p_0).
-inline std::array<double, 3> vector_area(const std::vector<Meshless_kernel::Point_3>& points,
-                                         const std::vector<std::size_t>& loop) {
-  std::array<double, 3> area{{0., 0., 0.}};
+inline Meshless_kernel::Vector_3 vector_area(const std::vector<Meshless_kernel::Point_3>& points,
+                                             const std::vector<std::size_t>& loop) {
+  Meshless_kernel::Vector_3 area = CGAL::NULL_VECTOR;
   const Meshless_kernel::Point_3& o = points[loop.front()];
-  for (std::size_t a = 1; a + 1 < loop.size(); ++a) {
-    const Meshless_kernel::Vector_3 c =
-        CGAL::cross_product(points[loop[a]] - o, points[loop[a + 1]] - o);
-    area[0] += c.x();
-    area[1] += c.y();
-    area[2] += c.z();
-  }
+  for (std::size_t a = 1; a + 1 < loop.size(); ++a)
+    area = area + CGAL::cross_product(points[loop[a]] - o, points[loop[a + 1]] - o);
   return area;
 }
 

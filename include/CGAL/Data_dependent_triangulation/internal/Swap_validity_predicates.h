@@ -11,8 +11,8 @@
 
 #include <CGAL/Algebraic_structure_traits.h>
 #include <CGAL/Data_dependent_triangulation/internal/Compare_swap_energy_impl.h>
+#include <CGAL/Data_dependent_triangulation/internal/Filtered_decision.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/FPU.h>
 #include <CGAL/Kernel_23/internal/Has_boolean_tags.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Uncertain.h>
@@ -192,23 +192,15 @@ template <class K> struct Mesh_swap_tests_impl {
 };
 
 // Evaluates `Mesh_swap_tests_impl<.>::Test` for points of kernel K (and trailing doubles, passed as
-// numbers of the stage's kernel): intervals under Protect_FPU_rounding, then exact rationals.
+// numbers of the stage's kernel): intervals, then exact rationals (filtered_decision()).
 template <class K, template <class> class Test> struct Filtered_mesh_test {
   typedef Swap_energy_stages<K> Stages;
   template <class... Args> bool operator()(const Args&... args) const {
-    {
-      Protect_FPU_rounding<true> protection;
-      try {
-        typedef typename Stages::Approximate_kernel AK;
-        const auto result =
-            Test<AK>()(stage_argument<AK, typename Stages::To_approximate>(args)...);
-        if (is_certain(result))
-          return get_certain(result);
-      } catch (Uncertain_conversion_exception&) {
-      }
-    }
+    typedef typename Stages::Approximate_kernel AK;
     typedef typename Stages::Exact_kernel EK;
-    return Test<EK>()(stage_argument<EK, typename Stages::To_exact>(args)...);
+    return filtered_decision(
+        [&] { return Test<AK>()(stage_argument<AK, typename Stages::To_approximate>(args)...); },
+        [&] { return Test<EK>()(stage_argument<EK, typename Stages::To_exact>(args)...); });
   }
 
 private:
