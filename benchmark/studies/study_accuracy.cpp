@@ -5,6 +5,9 @@
 // Configurations (the row names):
 //   "PL Delaunay", "PL DDT <cost>-<aggregation>"   piecewise linear on Delaunay and on each
 //       Dyn-Levin-Rippa data-dependent triangulation (from Delaunay, values only);
+//   "CT DDT-<cost>-<aggregation> local"             the Clough-Tocher spline on each
+//       Dyn-Levin-Rippa DDT, local-fit gradients, no energy swaps: does a DDT built for the
+//       linear interpolant make the cubic more accurate?
 //   "CT Delaunay <g>", "CT DDT-energy <g>"          the Clough-Tocher spline on Delaunay and on the
 //       thin-plate energy DDT (from Delaunay), g = exact, local, global-energy, global-curvature;
 //       estimated gradients are re-estimated on the optimized triangulation and the flips repeated,
@@ -89,22 +92,34 @@ std::string gradients_on(const Triangulation& tr, const Problem& p, const std::s
   return DDT::status_message(status);
 }
 
+/// The Dyn-Levin-Rippa DDT of the values from `tr`; returns the number of swaps.
+std::size_t dyn_levin_rippa_swaps(Triangulation& tr, const Problem& p,
+                                  DDT::Dyn_levin_rippa_cost cost, DDT::Aggregation aggregation) {
+  const auto values = Types::value_map(p.samples.f);
+  DDT::Dyn_levin_rippa_criterion_2<Epick, decltype(values)> criterion(values, cost, aggregation);
+  return DDT::optimize_triangulation_2(tr, criterion).number_of_swaps;
+}
+
 void run_linear(const Problem& p, Row& row, const DDT::Dyn_levin_rippa_cost* cost,
                 DDT::Aggregation aggregation) {
   Triangulation tr(p.delaunay);
   if (cost) {
-    const auto values = Types::value_map(p.samples.f);
-    DDT::Dyn_levin_rippa_criterion_2<Epick, decltype(values)> criterion(values, *cost,
-                                                                        aggregation);
-    const DDT::Flip_statistics s = DDT::optimize_triangulation_2(tr, criterion);
-    row.swaps = s.number_of_swaps;
+    row.swaps = dyn_levin_rippa_swaps(tr, p, *cost, aggregation);
     row.rounds = row.kept_round = 1;
   }
   row.values = linear_values(tr, p);
 }
 
-void run_clough_tocher(const Problem& p, Row& row, const std::string& gradients, bool optimize) {
+/// The Clough-Tocher spline with `gradients` on Delaunay, on its energy DDT (`optimize`), or on
+/// the Dyn-Levin-Rippa DDT of the values (`cost`, then no energy swaps).
+void run_clough_tocher(const Problem& p, Row& row, const std::string& gradients, bool optimize,
+                       const DDT::Dyn_levin_rippa_cost* cost = nullptr,
+                       DDT::Aggregation aggregation = DDT::Aggregation::l1) {
   Triangulation tr(p.delaunay);
+  if (cost) {
+    row.swaps = dyn_levin_rippa_swaps(tr, p, *cost, aggregation);
+    row.rounds = row.kept_round = 1;
+  }
   std::vector<Vector> g;
   row.status = gradients_on(tr, p, gradients, g);
   const auto values = Types::value_map(p.samples.f);
@@ -185,6 +200,13 @@ std::vector<std::pair<Row, std::function<void(const Problem&, Row&)>>> configura
            "DDT (Dyn-Levin-Rippa)", cost_name, aggregation_name, "-"},
           [cost = cost, aggregation = aggregation](const Problem& p, Row& r) {
             run_linear(p, r, &cost, aggregation);
+          });
+  for (const auto& [cost_name, cost] : costs)
+    for (const auto& [aggregation_name, aggregation] : aggregations)
+      add(Row{std::string("CT DDT-") + cost_name + "-" + aggregation_name + " local",
+              "Clough-Tocher", "DDT (Dyn-Levin-Rippa)", cost_name, aggregation_name, "local"},
+          [cost = cost, aggregation = aggregation](const Problem& p, Row& r) {
+            run_clough_tocher(p, r, "local", false, &cost, aggregation);
           });
   for (const bool optimize : {false, true})
     for (const char* g : {"exact", "local", "global-energy", "global-curvature"})
