@@ -657,6 +657,47 @@ TEST_F(DdtCli, GlobalEnergyGradientsDoNotRaiseTheEnergy) {
   EXPECT_GE(curvature.get<double>("energy"), minimum.get<double>("energy") * (1 - 1e-12));
 }
 
+// --sliver-circle-ratio 0 gives the plain minimum-energy gradients: the lowest energy over all
+// gradients, so at most that of the given (exact) ones, and below the default weighted estimate's
+// on Franke's nodes, whose hull has slivers. The report gives the ratio; misuse is a usage error.
+TEST_F(DdtCli, SliverCircleRatioWeighsTheMinimumEnergyGradients) {
+  const std::string input = data("franke_100.csv");
+  write_without_gradients(input, path("xyf.csv"), false);
+  auto fit = [&](const std::vector<std::string>& extra, const std::string& name) {
+    std::vector<std::string> a{"fit",           "--input",  path("xyf.csv"),     "--gradients",
+                               "global-energy", "--report", path(name + ".json")};
+    a.insert(a.end(), extra.begin(), extra.end());
+    const Ddt_result run = ddt(a);
+    EXPECT_EQ(run.status, 0) << run.err;
+    return report(path(name + ".json"));
+  };
+  const auto weighted = fit({}, "weighted"), plain = fit({"--sliver-circle-ratio", "0"}, "plain"),
+             same = fit({"--sliver-circle-ratio", "0.01"}, "same");
+  EXPECT_EQ(weighted.get<double>("sliver_circle_ratio"), 0.01);
+  EXPECT_EQ(plain.get<double>("sliver_circle_ratio"), 0);
+  EXPECT_EQ(same.get<std::string>("energy"), weighted.get<std::string>("energy"));
+  EXPECT_LT(plain.get<double>("energy"), weighted.get<double>("energy"));
+  Ddt_result run = ddt({"fit", "--input", input, "--report", path("given.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_LE(plain.get<double>("energy"),
+            report(path("given.json")).get<double>("energy") * (1 + 1e-12));
+
+  for (const char* bad : {"-0.1", "0.6", "nan", "ratio"}) {
+    run = ddt({"fit", "--input", path("xyf.csv"), "--gradients", "global-energy",
+               "--sliver-circle-ratio", bad});
+    EXPECT_EQ(run.status, 2) << bad;
+    EXPECT_NE(run.err.find("--sliver-circle-ratio needs a circle ratio in [0, 0.5]"),
+              std::string::npos)
+        << run.err;
+  }
+  run = ddt(
+      {"fit", "--input", path("xyf.csv"), "--gradients", "local", "--sliver-circle-ratio", "0.1"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("--sliver-circle-ratio is for --gradients global-energy"),
+            std::string::npos)
+      << run.err;
+}
+
 TEST_F(DdtCli, QueriesOnPlanarData) {
   write_text(path("q.csv"), "y,x\n0.5,0.5\n0.25,0.5\n0.01,0.01\n");
   const Ddt_result run =

@@ -79,7 +79,12 @@ class CloughTocher2DInterpolator:
         curvature of the spline over the whole triangulation (Nielson 1983), as SciPy does, solved
         to convergence; ``"local"`` fits weighted quadratics to nearby points (Renka 1984);
         ``"global-energy"`` minimizes the thin-plate energy of the Clough-Tocher spline itself,
-        with hull slivers (circle ratio below 0.01) weighted down.
+        with hull slivers (circle ratio below ``sliver_circle_ratio``) weighted down.
+    sliver_circle_ratio : float, optional
+        For ``gradient_estimator="global-energy"``: a triangle whose circle ratio (inradius over
+        circumradius, 1/2 for an equilateral one) is below this enters the energy that chooses
+        the gradients with the weight (ratio / sliver_circle_ratio)^3 (default 0.01; 0: every
+        triangle with weight 1, the plain minimum-energy gradients, matplotlib's ``min_E``).
     triangulation : "delaunay", "ddt" or (t, 3) array of int
         The Delaunay triangulation; a data-dependent one (edge swaps from the Delaunay
         triangulation that lower ``criterion``, decided exactly; one value column only); or the
@@ -104,7 +109,7 @@ class CloughTocher2DInterpolator:
     """
 
     def __init__(self, points, values, gradients=None, *, gradient_estimator=None,
-                 triangulation="delaunay", initial_triangles=None, criterion="energy",
+                 sliver_circle_ratio=None, triangulation="delaunay", initial_triangles=None, criterion="energy",
                  aggregation="l1", max_swaps=None, reestimate=1, extrapolation=None,
                  fill_value=np.nan):
         self.points = _points_array(points)
@@ -125,6 +130,10 @@ class CloughTocher2DInterpolator:
             gradients = self._gradient_columns(gradients)
         settings.gradient_estimator = (gradient_estimator if gradient_estimator is not None else
                                        "given" if gradients is not None else "global-curvature")
+        if sliver_circle_ratio is not None:
+            if settings.gradient_estimator != "global-energy":
+                raise ValueError("sliver_circle_ratio is for gradient_estimator='global-energy'")
+            settings.sliver_circle_ratio = float(sliver_circle_ratio)
         given_triangles = initial_triangles
         if isinstance(triangulation, str):
             settings.triangulation = triangulation

@@ -97,6 +97,9 @@ void check_settings(const Fit_settings& s, const Planar_samples& samples) {
     dyn_levin_rippa_cost(s.criterion);
   if (s.reestimate == 0)
     throw Planar_fit_error("reestimate must be at least 1 (the number of flip passes)");
+  if (!(s.sliver_circle_ratio >= 0 && s.sliver_circle_ratio <= 0.5))
+    throw Planar_fit_error("sliver_circle_ratio must be a circle ratio in [0, 0.5], got " +
+                           std::to_string(s.sliver_circle_ratio));
   if (s.triangulation == "ddt" && samples.columns.size() != 1)
     throw Planar_fit_error("triangulation='ddt' adapts the triangles to one value column; "
                            "values have " +
@@ -201,8 +204,8 @@ void Planar_fit::estimate_gradients() {
       status = DDT::estimate_gradients_local_fit<CGAL::Parallel_if_available_tag>(tr_, values, out);
       break;
     case Estimator::global_energy:
-      status =
-          DDT::estimate_gradients_global_energy<CGAL::Parallel_if_available_tag>(tr_, values, out);
+      status = DDT::estimate_gradients_global_energy<CGAL::Parallel_if_available_tag>(
+          tr_, values, out, DDT::parameters::sliver_circle_ratio(settings_.sliver_circle_ratio));
       break;
     case Estimator::given:
       break;

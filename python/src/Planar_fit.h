@@ -30,6 +30,8 @@ namespace DDT = CGAL::Data_dependent_triangulation;
 struct Fit_settings {
   /// "given" (gradients supplied), "global-curvature", "local" or "global-energy"
   std::string gradient_estimator = "global-curvature";
+  /// for "global-energy": `DDT::parameters::sliver_circle_ratio()`
+  double sliver_circle_ratio = DDT::default_sliver_circle_ratio;
   /// "delaunay", "ddt" (edge swaps from the Delaunay or the given triangles) or "given"
   std::string triangulation = "delaunay";
   /// for "ddt": "energy", "delaunay", "abn", "jnd", "dlp" or "sco"

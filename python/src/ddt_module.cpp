@@ -352,6 +352,7 @@ PYBIND11_MODULE(_ddt, m) {
   py::class_<Fit_settings>(m, "FitSettings")
       .def(py::init<>())
       .def_readwrite("gradient_estimator", &Fit_settings::gradient_estimator)
+      .def_readwrite("sliver_circle_ratio", &Fit_settings::sliver_circle_ratio)
       .def_readwrite("triangulation", &Fit_settings::triangulation)
       .def_readwrite("criterion", &Fit_settings::criterion)
       .def_readwrite("aggregation", &Fit_settings::aggregation)

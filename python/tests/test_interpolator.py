@@ -268,6 +268,22 @@ def test_reestimation_rounds_lower_the_energy_of_their_own_gradients(estimator):
                                    atol=0 if estimator == "local" else 1e-5)
 
 
+def test_sliver_circle_ratio_zero_gives_the_plain_minimum_energy_gradients():
+    # The plain minimiser has the lowest energy over all gradients: at most that of the exact
+    # gradients, and below the default weighted estimate's on random nodes (hull slivers).
+    p = random_points(300, 31)
+    v = franke(p)
+    plain = ddt.CloughTocher2DInterpolator(p, v, gradient_estimator="global-energy",
+                                           sliver_circle_ratio=0)
+    weighted = ddt.CloughTocher2DInterpolator(p, v, gradient_estimator="global-energy")
+    explicit = ddt.CloughTocher2DInterpolator(p, v, gradient_estimator="global-energy",
+                                              sliver_circle_ratio=0.01)
+    exact = ddt.CloughTocher2DInterpolator(p, v, franke_gradient(p))
+    assert plain.energy < weighted.energy
+    assert plain.energy <= exact.energy * (1 + 1e-12)
+    assert np.array_equal(explicit.vertex_gradients, weighted.vertex_gradients)
+
+
 @pytest.mark.skipif("DDT_EXE" not in os.environ, reason="the ddt program is not built")
 def test_the_module_and_the_ddt_program_build_the_same_ddt(tmp_path):
     p = random_points(250, 16)
@@ -327,6 +343,11 @@ def test_bad_samples_raise_value_error_naming_the_problem(change, message):
     ({"triangulation": "ddt", "aggregation": "l3"}, "aggregation='l3' is not one of"),
     ({"reestimate": 0}, "reestimate must be at least 1"),
     ({"gradient_estimator": "given"}, "needs gradients"),
+    ({"gradient_estimator": "global-energy", "sliver_circle_ratio": 0.6},
+     r"sliver_circle_ratio must be a circle ratio in \[0, 0.5\]"),
+    ({"gradient_estimator": "global-energy", "sliver_circle_ratio": float("nan")},
+     r"sliver_circle_ratio must be a circle ratio in \[0, 0.5\]"),
+    ({"sliver_circle_ratio": 0.1}, "sliver_circle_ratio is for gradient_estimator='global-energy'"),
 ])
 def test_bad_settings_raise_value_error(kwargs, message):
     p = random_points(30, 20)

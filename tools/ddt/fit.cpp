@@ -510,6 +510,8 @@ void finish(const Fit_options& o, const Sites& sites, const Fitted& fitted, Timi
     report.add("gradient_status", status_name(*fitted.gradient_status));
   else
     report.add_null("gradient_status");
+  if (o.gradients == Gradient_mode::global_energy)
+    report.add("sliver_circle_ratio", o.sliver_circle_ratio);
   report.add("extrapolation", DDT::choice_name(o.extrapolation))
       .add("vertices", sites.points.size())
       .add("triangles", fitted.number_of_triangles);
@@ -677,7 +679,7 @@ void warn_about_status(Gradient_mode mode, DDT::Gradient_estimation_status statu
             << "); a gradient was still written for every vertex\n";
 }
 
-DDT::Gradient_estimation_status estimate_planar_gradients(Gradient_mode mode,
+DDT::Gradient_estimation_status estimate_planar_gradients(const Fit_options& o,
                                                           const Planar_triangulation& tr,
                                                           const Sites& sites,
                                                           std::vector<Vector_2>& gradients) {
@@ -686,13 +688,14 @@ DDT::Gradient_estimation_status estimate_planar_gradients(Gradient_mode mode,
   const Row_gradient_map out{&gradients};
   DDT::Gradient_estimation_status status = DDT::Gradient_estimation_status::ok;
   // on all cores (--threads): the estimators' results do not depend on the threads
+  const Gradient_mode mode = o.gradients;
   switch (mode) {
   case Gradient_mode::local:
     status = DDT::estimate_gradients_local_fit<CGAL::Parallel_if_available_tag>(tr, values, out);
     break;
   case Gradient_mode::global_energy:
-    status =
-        DDT::estimate_gradients_global_energy<CGAL::Parallel_if_available_tag>(tr, values, out);
+    status = DDT::estimate_gradients_global_energy<CGAL::Parallel_if_available_tag>(
+        tr, values, out, DDT::parameters::sliver_circle_ratio(o.sliver_circle_ratio));
     break;
   case Gradient_mode::global_curvature:
     status =
@@ -1092,7 +1095,7 @@ void fit_delaunay(const Fit_options& o, const Sites& sites) {
   } else {
     Timed_stage stage("gradients (" + std::string(DDT::choice_name(o.gradients)) + ")",
                       timings.gradients);
-    status = estimate_planar_gradients(o.gradients, dt, sites, gradients);
+    status = estimate_planar_gradients(o, dt, sites, gradients);
     stage.done();
   }
   fit_planar(o, sites, dt, "delaunay", gradients, status, timings, Optimization_report());
@@ -1121,7 +1124,7 @@ void fit_given_triangulation(const Fit_options& o, const Sites& sites) {
     Delaunay dt;
     build_delaunay(sites, dt);
     std::vector<Vector_2> planar;
-    status = estimate_planar_gradients(o.gradients, dt, sites, planar);
+    status = estimate_planar_gradients(o, dt, sites, planar);
     for (std::size_t i = 0; i < planar.size(); ++i)
       gradients[i] = Vector_3(planar[i].x(), planar[i].y(), 0);
   } else if (o.gradients == Gradient_mode::tangent_plane) {

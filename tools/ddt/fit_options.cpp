@@ -142,6 +142,11 @@ po::options_description fit_options(const std::string& command) {
      "An estimator makes the gradient columns optional and ignores them if present; the report "
      "gives 'gradient_status' (a status other than ok or stabilized is also a warning on "
      "standard error)")
+    ("sliver-circle-ratio", value("R"),
+     "with --gradients global-energy: a triangle whose circle ratio (inradius over circumradius, "
+     "1/2 for an equilateral one) is below R enters the energy that chooses the gradients with "
+     "the weight (ratio / R)^3, so that hull slivers do not steer it (default 0.01; 0: every "
+     "triangle with weight 1, the plain minimum-energy gradients, matplotlib's min_E)")
     ("extrapolation", value("none|linear"),
      "none (default): 'nan' outside the triangulation; linear: the linear Taylor polynomial at "
      "the nearest boundary point (planar Delaunay only)")
@@ -304,6 +309,15 @@ void parse_input_options(const Options& options, const std::string& program, Fit
   }
   o.gradients_option = options.has("--gradients");
   o.gradients = options.get_choice("--gradients", Gradient_mode::given);
+  if (options.has("--sliver-circle-ratio")) {
+    const std::string text = options.get("--sliver-circle-ratio");
+    if (o.gradients != Gradient_mode::global_energy)
+      throw Input_error("option --sliver-circle-ratio is for --gradients global-energy");
+    if (!parse_double(text, o.sliver_circle_ratio) ||
+        !(o.sliver_circle_ratio >= 0 && o.sliver_circle_ratio <= 0.5))
+      throw Input_error("option --sliver-circle-ratio needs a circle ratio in [0, 0.5], got '" +
+                        text + "'");
+  }
   o.extrapolation = options.get_choice("--extrapolation", DDT::Extrapolation::none);
   if (o.extrapolation != DDT::Extrapolation::none && !o.triangles.empty())
     throw Input_error("linear extrapolation needs the Delaunay triangulation (drop --triangles)");

@@ -112,6 +112,7 @@ struct Fit_options {
   std::vector<std::string> columns; // --columns: the input's column names; empty: its header
   bool gradients_option = false;
   Gradient_mode gradients = Gradient_mode::given;
+  double sliver_circle_ratio = DDT::default_sliver_circle_ratio; // --sliver-circle-ratio
   DDT::Extrapolation extrapolation = DDT::Extrapolation::none;
   std::size_t grid = 0, subdivisions = 8;
   bool allow_large_output = false; // outputs beyond default_output_limit
@@ -186,7 +187,7 @@ struct Optimization_report {
 void warn_about_status(Gradient_mode mode, DDT::Gradient_estimation_status status);
 
 /// The planar estimators on a triangulation of the sites; gradients by row.
-DDT::Gradient_estimation_status estimate_planar_gradients(Gradient_mode mode,
+DDT::Gradient_estimation_status estimate_planar_gradients(const Fit_options& o,
                                                           const Planar_triangulation& tr,
                                                           const Sites& sites,
                                                           std::vector<Vector_2>& gradients);

@@ -272,7 +272,7 @@ void optimize_planar(const Fit_options& o, const Sites& sites) {
     }
     Timed_stage stage("gradients (" + std::string(DDT::choice_name(o.gradients)) + ")",
                       timings.gradients);
-    status = estimate_planar_gradients(o.gradients, tr, sites, gradients);
+    status = estimate_planar_gradients(o, tr, sites, gradients);
     release_freed_memory();
     stage.done();
   };
@@ -402,7 +402,7 @@ void optimize_mesh(const Fit_options& o, const Sites& sites) {
       // the sites serves (their x, y), as in ddt fit
       Delaunay dt;
       build_delaunay(sites, dt);
-      status = estimate_planar_gradients(o.gradients, dt, sites, planar);
+      status = estimate_planar_gradients(o, dt, sites, planar);
       for (std::size_t i = 0; i < planar.size(); ++i)
         gradients[i] = Vector_3(planar[i].x(), planar[i].y(), 0);
     } else if (o.gradients == Gradient_mode::tangent_plane) {

@@ -119,6 +119,10 @@ enum class Neighbour_search {
   delaunay_edges
 };
 
+/// \ingroup PkgDataDependentTriangulationGradients
+/// The default of `parameters::sliver_circle_ratio()`: matplotlib's `TriAnalyzer` threshold.
+constexpr double default_sliver_circle_ratio = 0.01;
+
 namespace internal_np {
 struct neighbour_search_t {};
 struct convergence_tolerance_t {};

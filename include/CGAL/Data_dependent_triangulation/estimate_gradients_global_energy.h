@@ -290,8 +290,9 @@ estimate_gradients_global_energy(const Triangulation& tr, const ValueMap& values
   }
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  internal::weight_slivers(
-      faces, choose_parameter(get_parameter(np, internal_np::sliver_circle_ratio_t()), 0.01));
+  internal::weight_slivers(faces,
+                           choose_parameter(get_parameter(np, internal_np::sliver_circle_ratio_t()),
+                                            default_sliver_circle_ratio));
   const Eigen::SparseMatrix<double> system = internal::energy_system(faces, n);
   const Eigen::VectorXd rhs = internal::energy_right_hand_side(faces, n);
   Eigen::VectorXd g;
