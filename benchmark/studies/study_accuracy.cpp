@@ -5,9 +5,10 @@
 // Configurations (the row names):
 //   "PL Delaunay", "PL DDT <cost>-<aggregation>"   piecewise linear on Delaunay and on each
 //       Dyn-Levin-Rippa data-dependent triangulation (from Delaunay, values only);
-//   "CT DDT-<cost>-<aggregation> local"             the Clough-Tocher spline on each
-//       Dyn-Levin-Rippa DDT, local-fit gradients, no energy swaps: does a DDT built for the
-//       linear interpolant make the cubic more accurate?
+//   "CT DDT-<cost>-<aggregation> <g>"               the Clough-Tocher spline on each
+//       Dyn-Levin-Rippa DDT, g = exact, local, global-curvature (estimated on that DDT), no energy
+//       swaps: does a DDT built for the linear interpolant make the cubic more accurate? (One DDT
+//       per criterion serves its PL and CT rows; its swaps count in the PL row's seconds.)
 //   "CT Delaunay <g>", "CT DDT-energy <g>"          the Clough-Tocher spline on Delaunay and on the
 //       thin-plate energy DDT (from Delaunay), g = exact, local, global-energy, global-curvature;
 //       estimated gradients are re-estimated on the optimized triangulation and the flips repeated,
@@ -31,6 +32,7 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <map>
 
 namespace ddt_study {
 namespace {
@@ -56,11 +58,20 @@ struct Row {
   std::vector<std::array<double, 4>> faces; // i, j, k, energy (CT rows)
 };
 
+/// A Dyn-Levin-Rippa DDT of the values, from Delaunay, and its number of swaps.
+struct Dyn_levin_rippa_ddt {
+  Triangulation triangulation;
+  std::size_t swaps = 0;
+};
+
 /// The data every configuration reads.
 struct Problem {
   Samples samples;
   std::vector<Point> queries;
   Delaunay delaunay;
+  /// The Dyn-Levin-Rippa DDTs built so far, by cost and aggregation.
+  mutable std::map<std::pair<DDT::Dyn_levin_rippa_cost, DDT::Aggregation>, Dyn_levin_rippa_ddt>
+      dyn_levin_rippa_ddts;
 };
 
 /// The piecewise linear interpolant at the queries.
@@ -92,22 +103,31 @@ std::string gradients_on(const Triangulation& tr, const Problem& p, const std::s
   return DDT::status_message(status);
 }
 
-/// The Dyn-Levin-Rippa DDT of the values from `tr`; returns the number of swaps.
-std::size_t dyn_levin_rippa_swaps(Triangulation& tr, const Problem& p,
-                                  DDT::Dyn_levin_rippa_cost cost, DDT::Aggregation aggregation) {
-  const auto values = Types::value_map(p.samples.f);
-  DDT::Dyn_levin_rippa_criterion_2<Epick, decltype(values)> criterion(values, cost, aggregation);
-  return DDT::optimize_triangulation_2(tr, criterion).number_of_swaps;
+/// The Dyn-Levin-Rippa DDT of the values for `cost` and `aggregation`, built at the first call.
+const Dyn_levin_rippa_ddt& dyn_levin_rippa_ddt(const Problem& p, DDT::Dyn_levin_rippa_cost cost,
+                                               DDT::Aggregation aggregation) {
+  const auto [found, inserted] = p.dyn_levin_rippa_ddts.try_emplace({cost, aggregation});
+  Dyn_levin_rippa_ddt& d = found->second;
+  if (inserted) {
+    Triangulation tr(p.delaunay);
+    const auto values = Types::value_map(p.samples.f);
+    DDT::Dyn_levin_rippa_criterion_2<Epick, decltype(values)> criterion(values, cost, aggregation);
+    d.swaps = DDT::optimize_triangulation_2(tr, criterion).number_of_swaps;
+    d.triangulation.swap(tr);
+  }
+  return d;
 }
 
 void run_linear(const Problem& p, Row& row, const DDT::Dyn_levin_rippa_cost* cost,
                 DDT::Aggregation aggregation) {
-  Triangulation tr(p.delaunay);
-  if (cost) {
-    row.swaps = dyn_levin_rippa_swaps(tr, p, *cost, aggregation);
-    row.rounds = row.kept_round = 1;
+  if (!cost) {
+    row.values = linear_values(p.delaunay, p);
+    return;
   }
-  row.values = linear_values(tr, p);
+  const Dyn_levin_rippa_ddt& d = dyn_levin_rippa_ddt(p, *cost, aggregation);
+  row.swaps = d.swaps;
+  row.rounds = row.kept_round = 1;
+  row.values = linear_values(d.triangulation, p);
 }
 
 /// The Clough-Tocher spline with `gradients` on Delaunay, on its energy DDT (`optimize`), or on
@@ -117,7 +137,9 @@ void run_clough_tocher(const Problem& p, Row& row, const std::string& gradients,
                        DDT::Aggregation aggregation = DDT::Aggregation::l1) {
   Triangulation tr(p.delaunay);
   if (cost) {
-    row.swaps = dyn_levin_rippa_swaps(tr, p, *cost, aggregation);
+    const Dyn_levin_rippa_ddt& d = dyn_levin_rippa_ddt(p, *cost, aggregation);
+    tr = d.triangulation;
+    row.swaps = d.swaps;
     row.rounds = row.kept_round = 1;
   }
   std::vector<Vector> g;
@@ -203,11 +225,12 @@ std::vector<std::pair<Row, std::function<void(const Problem&, Row&)>>> configura
           });
   for (const auto& [cost_name, cost] : costs)
     for (const auto& [aggregation_name, aggregation] : aggregations)
-      add(Row{std::string("CT DDT-") + cost_name + "-" + aggregation_name + " local",
-              "Clough-Tocher", "DDT (Dyn-Levin-Rippa)", cost_name, aggregation_name, "local"},
-          [cost = cost, aggregation = aggregation](const Problem& p, Row& r) {
-            run_clough_tocher(p, r, "local", false, &cost, aggregation);
-          });
+      for (const char* g : {"exact", "local", "global-curvature"})
+        add(Row{std::string("CT DDT-") + cost_name + "-" + aggregation_name + " " + g,
+                "Clough-Tocher", "DDT (Dyn-Levin-Rippa)", cost_name, aggregation_name, g},
+            [cost = cost, aggregation = aggregation, g = std::string(g)](const Problem& p, Row& r) {
+              run_clough_tocher(p, r, g, false, &cost, aggregation);
+            });
   for (const bool optimize : {false, true})
     for (const char* g : {"exact", "local", "global-energy", "global-curvature"})
       add(Row{std::string(optimize ? "CT DDT-energy " : "CT Delaunay ") + g, "Clough-Tocher",
