@@ -163,12 +163,12 @@ def energy_summary(points, triangles, energy):
             "largest_face_share": float(energy.max() / energy.sum()) if energy.sum() > 0 else 0.0}
 
 
-def accuracy_one(exe, work, set_name, function, x, y, queries, inside, results):
+def accuracy_one(exe, work, set_name, function, x, y, queries, masks, results):
     """Ours and the peers on one (node set, function): records of errors and energies."""
     tf = rb.TEST_FUNCTIONS[function]
     gx, gy = rb.grid()
     qx, qy = queries
-    truth = tf.value(gx, gy)
+    truth = (tf.value(gx, gy), tf.value(qx, qy))
     f = tf.value(x, y)
     fx, fy = tf.gradient(x, y)
     tag = f"{set_name}_{function}"
@@ -186,7 +186,7 @@ def accuracy_one(exe, work, set_name, function, x, y, queries, inside, results):
         for row in read_table(rows_csv):
             s = np.array([v[row["row"]] for v in values], dtype=float)
             record = {"set": set_name, "function": function, "source": "ours", **row}
-            record.update(metric_columns(s, truth, inside))
+            record.update(metric_columns(s, truth, masks))
             if row["interpolant"] == "Clough-Tocher":
                 record.update(energy_summary(np.c_[x, y], *face_energies(prefix, row["row"])))
             results.check(record["nonfinite_hull"] == 0 and record["nonfinite_grid"] == 0,
@@ -199,17 +199,31 @@ def accuracy_one(exe, work, set_name, function, x, y, queries, inside, results):
                   "seconds": peer["seconds"],
                   "status": "; ".join(s for s in (peer["status"], peer["warnings"]) if s)}
         if peer["values"] is not None:
-            record.update(metric_columns(peer["values"], truth, inside))
+            record.update(metric_columns(peer["values"], truth, masks))
         records.append(record)
     return records
 
 
-def metric_columns(s, truth, inside):
+# Where the errors near the hull are taken: the grid points inside the hull within the band along
+# its boundary, the others inside, and the outside grid points moved onto the boundary.
+HULL_REGIONS = ("band", "interior", "boundary")
+
+
+def metric_columns(s, truth, masks):
+    """Errors on the grid and inside the hull (against the truth at the grid points), and at the
+    evaluation points of each of HULL_REGIONS (against the truth there: the interpolant's own
+    error, no extrapolation). truth: (at the grid points, at the evaluation points); masks:
+    (inside, band), band = the evaluation points near the hull boundary (rb.hull_band)."""
+    (truth, truth_here), (inside, band) = truth, masks
     grid, hull = rb.metrics(s, truth), rb.metrics(s, truth, inside)
+    regions = {"band": inside & band, "interior": inside & ~band, "boundary": ~inside}
     return {"max_error": grid["max_error"], "mean_error": grid["mean_error"],
             "sse_ssm": grid["sse_ssm"], "nonfinite_grid": grid["nonfinite"],
             "max_error_hull": hull["max_error"], "mean_error_hull": hull["mean_error"],
-            "sse_ssm_hull": hull["sse_ssm"], "nonfinite_hull": hull["nonfinite"]}
+            "sse_ssm_hull": hull["sse_ssm"], "nonfinite_hull": hull["nonfinite"],
+            **{f"{k}_error_{where}": (rb.metrics(s, truth_here, mask)[f"{k}_error"]
+                                      if mask.any() else "")
+               for where, mask in regions.items() for k in ("max", "rms")}}
 
 
 def peer_energy_records(set_name, function, x, y):
@@ -232,14 +246,16 @@ def accuracy_study(exe, work, results, quick):
     for set_name in sets:
         x, y = rb.node_set(set_name)
         qx, qy, inside = rb.evaluation_points(x, y, gx, gy)
+        masks = (inside, rb.hull_band(x, y, qx, qy))
         write_csv(os.path.join(work, f"{set_name}_q.csv"), "x,y", (qx, qy))
         for function in rb.TEST_FUNCTIONS:
-            records += accuracy_one(exe, work, set_name, function, x, y, (qx, qy), inside,
+            records += accuracy_one(exe, work, set_name, function, x, y, (qx, qy), masks,
                                     results)
             if len(x) <= 1000 and not quick:  # the independent energy quadrature is slow
                 peer_energy += peer_energy_records(set_name, function, x, y)
         print(f"accuracy: {set_name} done", file=sys.stderr)
     write_accuracy_tables(records, sets, results)
+    write_hull_band_table(records, [s for s in sets if s.startswith("random")], results)
     write_energy_tables(records, peer_energy, sets, results)
     energy_picture(work, results)
     return records
@@ -285,6 +301,46 @@ def write_accuracy_tables(records, sets, results):
                       + rb.EXTRAPOLATION_RULE + ".", columns)
     results.table("accuracy_all", records, "Every (set, function, method): errors on the grid "
                   "and inside the hull, energies, swaps, status.")
+
+
+def write_hull_band_table(records, sets, results):
+    """Errors near the hull against the interior on the random node sets, and the orders of
+    convergence between the sets (h ~ n^-1/2); issue 16's target is an error near the hull at
+    most 3 times that of the interior."""
+    names = [n for n in dict.fromkeys(r["row"] for r in records)
+             if any(r["row"] == n and r.get("max_error_interior") for r in records)]
+    sizes = {s: len(rb.node_set(s)[0]) for s in sets}
+    rows = []
+    for name in names:
+        line = {"method": name}
+        for s in sets:
+            mine = [r for r in records if r["row"] == name and r["set"] == s]
+            for where in ("band", "boundary"):
+                ratios = [r[f"max_error_{where}"] / r["max_error_interior"] for r in mine
+                          if r[f"max_error_{where}"] != "" and r["max_error_interior"] > 0]
+                line[f"{s} {where}/interior"] = float(np.median(ratios)) if ratios else ""
+            for where in HULL_REGIONS:  # geometric means: the functions' scales differ
+                v = [r[f"rms_error_{where}"] for r in mine if r[f"rms_error_{where}"] != ""]
+                line[f"{s} RMS {where}"] = (float(np.exp(np.mean(np.log(v))))
+                                            if v and min(v) > 0 else "")
+        if len(sets) == 2:
+            a, b = sets
+            step = np.log(np.sqrt(sizes[b] / sizes[a]))
+            for where in HULL_REGIONS:
+                ea, eb = line[f"{a} RMS {where}"], line[f"{b} RMS {where}"]
+                line[f"order {where}"] = float(np.log(ea / eb) / step) if ea and eb else ""
+        rows.append(line)
+    columns = ["method", *(f"{s} {w}/interior" for s in sets for w in ("band", "boundary")),
+               *((f"order {w}" for w in HULL_REGIONS) if len(sets) == 2 else ())]
+    caption = ("Errors near the hull, |s - f| at the evaluation points: 'band', the grid points "
+               f"inside the hull closer than {rb.HULL_BAND_WIDTH:g} x the bounding-box diagonal "
+               "to its boundary; 'interior', the other grid points inside; 'boundary', the grid "
+               "points outside moved onto the hull boundary (its edges, where the slivers are). "
+               "Per set: the median over F1..F10 of max error in the region / max error in the "
+               "interior; orders of convergence from the geometric means over F1..F10 of the RMS "
+               "errors of the two sets, h ~ n^-1/2 (the CSV has the means).")
+    results.sections.append(("Accuracy near the hull", results.table(
+        "accuracy_hull_band", rows, caption, columns)))
 
 
 def write_energy_tables(records, peer_energy, sets, results):

@@ -364,7 +364,7 @@ TEST(Point_cloud_triangulation, collinear_triangles_are_swapped_away) {
 // space: rows of collinear samples, many collinear triangles. Each swap removes one and makes
 // none: flipped + left is the number before, left the number after; nothing else changes.
 TEST(Point_cloud_triangulation, collinear_triangle_swaps_remove_one_each_and_make_none) {
-  std::size_t flipped = 0, left = 0;
+  std::size_t flipped = 0;
   for (std::uint64_t seed = 0; seed < 40; ++seed) {
     Portable_rng rng(seed);
     std::vector<K::Point_3> points;
@@ -384,7 +384,6 @@ TEST(Point_cloud_triangulation, collinear_triangle_swaps_remove_one_each_and_mak
     EXPECT_EQ(mesh.number_of_vertices(), points.size());
     EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
     flipped += r.flipped;
-    left += r.left;
   }
   EXPECT_GT(flipped, 10u); // the data exercise the swaps
 }

@@ -25,6 +25,7 @@ NODES_CSV = Path(__file__).resolve().parents[1] / "data" / "renka_brown_nodes.cs
 RANDOM_SEED = 792  # the algorithm's number; documented in the tables
 GRID_SIZE = 33
 INWARD_STEP = 1e-9  # times the bounding-box diagonal of the nodes
+HULL_BAND_WIDTH = 0.1  # times the bounding-box diagonal of the nodes
 EXTRAPOLATION_RULE = (
     "a grid point outside the closed convex hull of the nodes takes the value at its nearest "
     "point on the hull boundary, moved inward by 1e-9 x the bounding-box diagonal toward the "
@@ -259,10 +260,20 @@ def evaluation_points(x, y, gx, gy):
     return qx, qy, inside
 
 
+def hull_band(x, y, qx, qy, width=HULL_BAND_WIDTH):
+    """The evaluation points (all in the closed hull: the grid points inside it and the moved
+    outside ones, which lie on its boundary) closer than `width` x the bounding-box diagonal of
+    the nodes to the hull boundary: a mask. The moved points sample the hull edges, where the
+    slivers are."""
+    qx, qy = np.asarray(qx, dtype=float), np.asarray(qy, dtype=float)
+    foot = nearest_boundary_points(hull_polygon(x, y), qx, qy)
+    return np.hypot(foot[:, 0] - qx, foot[:, 1] - qy) < width * np.hypot(np.ptp(x), np.ptp(y))
+
+
 # --- metrics ------------------------------------------------------------------------------------
 
 def metrics(s, f_true, mask=None):
-    """max |s - f|, mean |s - f| and SSE/SSM = sum (s - f)^2 / sum (f - mean f)^2 over all points
+    """max |s - f|, mean |s - f|, RMS and SSE/SSM = sum (s - f)^2 / sum (f - mean f)^2 over all points
     or over mask (the mean of f taken over the same points). A non-finite s is never hidden:
     'nonfinite' counts them and then the three metrics are NaN."""
     s, f_true = np.asarray(s, dtype=float), np.asarray(f_true, dtype=float)
@@ -271,9 +282,10 @@ def metrics(s, f_true, mask=None):
     nonfinite = int(np.count_nonzero(~np.isfinite(s)))
     result = {"points": int(s.size), "nonfinite": nonfinite}
     if nonfinite:
-        return dict(result, max_error=np.nan, mean_error=np.nan, sse_ssm=np.nan)
+        return dict(result, max_error=np.nan, mean_error=np.nan, rms_error=np.nan, sse_ssm=np.nan)
     error = np.abs(s - f_true)
     return dict(result, max_error=float(error.max()), mean_error=float(error.mean()),
+                rms_error=float(np.sqrt((error ** 2).mean())),
                 sse_ssm=float((error ** 2).sum() / ((f_true - f_true.mean()) ** 2).sum()))
 
 
