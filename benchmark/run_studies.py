@@ -317,10 +317,12 @@ def write_hull_band_table(records, sets, results):
             mine = [r for r in records if r["row"] == name and r["set"] == s]
             for where in ("band", "boundary"):
                 ratios = [r[f"max_error_{where}"] / r["max_error_interior"] for r in mine
-                          if r[f"max_error_{where}"] != "" and r["max_error_interior"] > 0]
+                          if r.get(f"max_error_{where}", "") != ""
+                          and r.get("max_error_interior", 0) > 0]
                 line[f"{s} {where}/interior"] = float(np.median(ratios)) if ratios else ""
             for where in HULL_REGIONS:  # geometric means: the functions' scales differ
-                v = [r[f"rms_error_{where}"] for r in mine if r[f"rms_error_{where}"] != ""]
+                v = [r[f"rms_error_{where}"] for r in mine
+                     if r.get(f"rms_error_{where}", "") != ""]
                 line[f"{s} RMS {where}"] = (float(np.exp(np.mean(np.log(v))))
                                             if v and min(v) > 0 else "")
         if len(sets) == 2:
