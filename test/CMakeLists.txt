@@ -72,7 +72,8 @@ if(NOT DDT_SANITIZER_SUBSET)
       -DDDT_CXX_COMPILER=${CMAKE_CXX_COMPILER}
       -DDDT_CCACHE=${DDT_CCACHE}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_downstream.cmake)
-  set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 900 LABELS downstream)
+  # COST: the second longest test (about 29 s in CI), started early (see studies_quick's).
+  set_tests_properties(downstream_find_package PROPERTIES TIMEOUT 900 LABELS downstream COST 500)
 endif()
 
 # Independent implementation of the same element (matplotlib's reduced HCT), same data and

@@ -21,6 +21,8 @@ if(DDT_BUILD_TESTS AND TARGET ddt AND DDT_PEER_PYTHON)
     COMMAND ${DDT_PEER_PYTHON} ${PROJECT_SOURCE_DIR}/benchmark/run_studies.py --quick
       --out ${CMAKE_BINARY_DIR}/study-quick --study-exe $<TARGET_FILE:ddt_study>
       --ddt $<TARGET_FILE:ddt>)
+  # COST: the longest test (about 58 s in CI); ctest starts the costliest first when it has no
+  # timings of earlier runs (a fresh clone), instead of last by its number.
   set_tests_properties(studies_quick PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS studies
-    ENVIRONMENT MPLBACKEND=Agg)
+    ENVIRONMENT MPLBACKEND=Agg COST 1000)
 endif()
