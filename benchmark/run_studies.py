@@ -372,8 +372,8 @@ def write_energy_tables(records, peer_energy, sets, results):
                               f"{d['energy']} with {g} gradients")
     results.table("energy_all", rows, "Thin-plate energy of the CT spline on Delaunay and on the "
                   "energy DDT (from Delaunay; estimated gradients re-estimated, at most 3 flip "
-                  "passes, the one of lowest energy kept). 'core' = the faces whose centroid is at least "
-                  f"{CORE_MARGIN:g} x the bounding-box diagonal inside the hull.")
+                  "passes, the one of lowest energy kept). 'core' = the faces whose centroid is at "
+                  f"least {CORE_MARGIN:g} x the bounding-box diagonal inside the hull.")
     summary = []
     for s in sets:
         for g in GRADIENTS:

@@ -273,8 +273,8 @@ def hull_band(x, y, qx, qy, width=HULL_BAND_WIDTH):
 # --- metrics ------------------------------------------------------------------------------------
 
 def metrics(s, f_true, mask=None):
-    """max |s - f|, mean |s - f|, RMS and SSE/SSM = sum (s - f)^2 / sum (f - mean f)^2 over all points
-    or over mask (the mean of f taken over the same points). A non-finite s is never hidden:
+    """max |s - f|, mean |s - f|, RMS and SSE/SSM = sum (s - f)^2 / sum (f - mean f)^2 over all
+    points or over mask (the mean of f taken over the same points). A non-finite s is never hidden:
     'nonfinite' counts them and then the three metrics are NaN."""
     s, f_true = np.asarray(s, dtype=float), np.asarray(f_true, dtype=float)
     if mask is not None:

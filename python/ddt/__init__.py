@@ -109,7 +109,8 @@ class CloughTocher2DInterpolator:
     """
 
     def __init__(self, points, values, gradients=None, *, gradient_estimator=None,
-                 sliver_circle_ratio=None, triangulation="delaunay", initial_triangles=None, criterion="energy",
+                 sliver_circle_ratio=None, triangulation="delaunay", initial_triangles=None,
+                 criterion="energy",
                  aggregation="l1", max_swaps=None, reestimate=1, extrapolation=None,
                  fill_value=np.nan):
         self.points = _points_array(points)

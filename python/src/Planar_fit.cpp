@@ -97,7 +97,7 @@ void check_settings(const Fit_settings& s, const Planar_samples& samples) {
     dyn_levin_rippa_cost(s.criterion);
   if (s.reestimate == 0)
     throw Planar_fit_error("reestimate must be at least 1 (the number of flip passes)");
-  if (!(s.sliver_circle_ratio >= 0 && s.sliver_circle_ratio <= 0.5))
+  if (!(s.sliver_circle_ratio >= 0 && s.sliver_circle_ratio <= DDT::largest_circle_ratio))
     throw Planar_fit_error("sliver_circle_ratio must be a circle ratio in [0, 0.5], got " +
                            std::to_string(s.sliver_circle_ratio));
   if (s.triangulation == "ddt" && samples.columns.size() != 1)

@@ -314,7 +314,7 @@ void parse_input_options(const Options& options, const std::string& program, Fit
     if (o.gradients != Gradient_mode::global_energy)
       throw Input_error("option --sliver-circle-ratio is for --gradients global-energy");
     if (!parse_double(text, o.sliver_circle_ratio) ||
-        !(o.sliver_circle_ratio >= 0 && o.sliver_circle_ratio <= 0.5))
+        !(o.sliver_circle_ratio >= 0 && o.sliver_circle_ratio <= DDT::largest_circle_ratio))
       throw Input_error("option --sliver-circle-ratio needs a circle ratio in [0, 0.5], got '" +
                         text + "'");
   }

@@ -122,6 +122,10 @@ enum class Neighbour_search {
 /// \ingroup PkgDataDependentTriangulationGradients
 /// The default of `parameters::sliver_circle_ratio()`: matplotlib's `TriAnalyzer` threshold.
 constexpr double default_sliver_circle_ratio = 0.01;
+/// \ingroup PkgDataDependentTriangulationGradients
+/// The circle ratio of an equilateral triangle, the largest of any triangle: thresholds of
+/// `parameters::sliver_circle_ratio()` above it weight every face down.
+constexpr double largest_circle_ratio = 0.5;
 
 namespace internal_np {
 struct neighbour_search_t {};
