@@ -1,7 +1,8 @@
 // Tests of the vertex-gradient estimators,
 // include/CGAL/Data_dependent_triangulation/estimate_vertex_gradients.h:
 // * local fit (Renka, QSHEP2): exact gradients of quadratics, kernels Simple_cartesian<double>,
-//   Epick, Epeck; degenerate inputs;
+//   Epick, Epeck; degenerate inputs; its QR equals Eigen's HouseholderQR bit for bit, its
+//   minimum-norm fallback Eigen's JacobiSVD of the whole system;
 // * global energy (min_E): the estimate minimises the total Clough-Tocher energy, evaluated
 //   independently by Clough_tocher_interpolant_2::thin_plate_energy() (exact gradients, local-fit
 //   gradients, random perturbations of both signs all give more); linear data exact; the
@@ -16,13 +17,16 @@
 #include "test_random.h"
 
 #include <CGAL/Data_dependent_triangulation/Clough_tocher_interpolant_2.h>
+#include <CGAL/Data_dependent_triangulation/estimate_vertex_gradients.h>
+#include <CGAL/Data_dependent_triangulation/internal/Renka_quadratic_fit.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Data_dependent_triangulation/estimate_vertex_gradients.h>
+
+#include <Eigen/Dense>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -220,6 +224,80 @@ TEST(GradientLocalFit, FewPointsAreDampedNotGarbage) {
   EXPECT_EQ(DDT::estimate_gradients_local_fit(d.tr, d.values, d.gradients),
             Gradient_estimation_status::stabilized);
   EXPECT_LT(d.max_gradient_error(linear), 1e-12);
+}
+
+// Systems shaped as the fit's: rows of five columns with weights of mixed magnitude, some rows
+// zero (neighbours at or beyond the radius), optionally the three damping rows e_1, e_2, e_3.
+Eigen::Matrix<double, Eigen::Dynamic, 5> random_fit_system(Rng& random, int rows, bool damped) {
+  Eigen::Matrix<double, Eigen::Dynamic, 5> a(rows + (damped ? 3 : 0), 5);
+  a.setZero();
+  for (int i = 0; i < rows; ++i) {
+    if (i % 7 == 3)
+      continue;
+    const double w = std::pow(10.0, random.uniform(-6, 2));
+    for (int j = 0; j < 5; ++j)
+      a(i, j) = w * random.uniform(-1, 1);
+  }
+  for (int j = 0; damped && j < 3; ++j)
+    a(rows + j, j) = 1;
+  return a;
+}
+
+TEST(RenkaQuadraticFit, QrIsEigensHouseholderQrBitForBit) {
+  Rng random(20261225);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int rows = 5 + trial % 40;
+    Eigen::Matrix<double, Eigen::Dynamic, 5> a = random_fit_system(random, rows, trial % 3 == 0);
+    Eigen::VectorXd b(a.rows());
+    for (Eigen::Index i = 0; i < b.size(); ++i)
+      b(i) = random.uniform(-1, 1) * std::abs(a.row(i).sum());
+    const Eigen::HouseholderQR<Eigen::Matrix<double, Eigen::Dynamic, 5>> reference(a);
+    const Eigen::Matrix<double, 5, 1> expected = reference.solve(b);
+    DDT::internal::householder_triangularize<5>(a, b);
+    ASSERT_TRUE((a.array() == reference.matrixQR().array()).all()) << "trial " << trial;
+    const Eigen::Matrix<double, 5, 1> x = DDT::internal::solve_triangularized<5>(a, b);
+    ASSERT_TRUE((x.array() == expected.array()).all()) << "trial " << trial;
+  }
+}
+
+// Full rank, rank one (rows along one direction, with and without round-off), a zero column, all
+// zero, one row: the Givens R factor's SVD against Eigen's Jacobi SVD of the whole system, and
+// the normal equations a^T (a x - b) = 0 on the numerical range.
+TEST(RenkaQuadraticFit, MinimumNormSolutionIsTheSvdSolution) {
+  Rng random(20261226);
+  auto entry = [&](Rng& r) { return r.uniform(-1, 1); };
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int rows = 1 + trial % 17, kind = trial % 5;
+    const double direction[2] = {entry(random), kind == 3 ? 0.0 : entry(random)};
+    Eigen::Matrix<double, Eigen::Dynamic, 2> a(rows, 2);
+    Eigen::VectorXd b(rows);
+    for (int i = 0; i < rows; ++i) {
+      const double t = kind == 4 ? 0.0 : entry(random);
+      a(i, 0) = kind == 0 ? entry(random) : t * direction[0];
+      a(i, 1) = kind == 0   ? entry(random)
+                : kind == 1 ? t * direction[1] * (1 + 1e-13 * i)
+                            : t * direction[1];
+      b(i) = entry(random);
+    }
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(a),
+                                          Eigen::ComputeThinU | Eigen::ComputeThinV);
+    svd.setThreshold(1e-8);
+    const Eigen::Vector2d expected = svd.solve(b);
+    const Eigen::Vector2d x = DDT::internal::minimum_norm_solution(a, b, 1e-8);
+    const double scale = 1 + expected.norm();
+    ASSERT_NEAR(x(0), expected(0), 1e-10 * scale) << "trial " << trial << " kind " << kind;
+    ASSERT_NEAR(x(1), expected(1), 1e-10 * scale) << "trial " << trial << " kind " << kind;
+    if (kind != 1) {
+      const Eigen::Vector2d normal = a.transpose() * (a * x - b);
+      EXPECT_LE(normal.norm(), 1e-12 * (1 + a.norm() * a.norm() * x.norm() + a.norm() * b.norm()));
+    }
+    if (kind >= 2 && kind <= 3) { // rank one: x along the direction (minimum norm)
+      EXPECT_NEAR(x(0) * direction[1] - x(1) * direction[0], 0.0, 1e-12 * scale);
+    }
+    if (kind == 4) {
+      EXPECT_EQ(x, Eigen::Vector2d::Zero());
+    }
+  }
 }
 
 // ------------------------------------------------------------------------------------------------

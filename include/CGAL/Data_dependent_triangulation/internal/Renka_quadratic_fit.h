@@ -3,14 +3,15 @@
 //
 // Renka's weighted least-squares quadratic fit of the local gradient estimator (ACM TOMS
 // Algorithm 660, QSHEP2D, subroutine QSHEP2). Its own header: the Eigen factorisations it
-// instantiates cost a program that does not use the local fit several seconds of compilation.
+// instantiates cost a program that does not use the local fit seconds of compilation.
 
 #ifndef CGAL_DATA_DEPENDENT_TRIANGULATION_INTERNAL_RENKA_QUADRATIC_FIT_H
 #define CGAL_DATA_DEPENDENT_TRIANGULATION_INTERNAL_RENKA_QUADRATIC_FIT_H
 
 #include <CGAL/Data_dependent_triangulation/Gradient_estimation.h>
 
-#include <Eigen/Dense>
+#include <Eigen/QR>
+#include <Eigen/SVD>
 
 #include <algorithm>
 #include <cmath>
@@ -33,6 +34,74 @@ struct Quadratic_fit_result {
   /// depends on nothing beyond it.
   std::size_t last_neighbour_read = 0;
 };
+
+/// The Householder QR factorisation of `a` (at least `Columns` rows) in place, stored as
+/// `Eigen::HouseholderQR` stores it (R on and above the diagonal, the reflectors below), and Q^T
+/// applied to `b`. It is Eigen's own unblocked kernel, called as `HouseholderQR`'s blocked
+/// driver calls it when the matrix has fewer than 48 columns, and the reflectors applied to `b`
+/// as `HouseholderQR::solve` applies them, so the bits are `HouseholderQR`'s (tested). The driver
+/// and `solve` would also instantiate the block-reflector products (GEMM) that never run on so
+/// few columns: seconds of compilation for every program that calls the local fit.
+template <int Columns>
+void householder_triangularize(Eigen::Matrix<double, Eigen::Dynamic, Columns>& a,
+                               Eigen::VectorXd& b) {
+  typedef Eigen::Matrix<double, Eigen::Dynamic, Columns> Matrix;
+  typedef Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, Columns, 1> Coefficients;
+  Coefficients tau(Columns);
+  Eigen::Matrix<double, 1, Columns> workspace;
+  Eigen::Block<Matrix, Eigen::Dynamic, Eigen::Dynamic> whole = a.block(0, 0, a.rows(), Columns);
+  Eigen::Block<Coefficients, Eigen::Dynamic, 1> taus = tau.segment(0, Columns);
+  Eigen::internal::householder_qr_inplace_unblocked(whole, taus, workspace.data());
+  const Matrix& reflectors = a;
+  for (Eigen::Index k = 0; k < Columns; ++k) {
+    const Eigen::Block<const Matrix, Eigen::Dynamic, 1> essential(reflectors, k + 1, k,
+                                                                  a.rows() - k - 1, 1);
+    double scratch;
+    b.bottomRows(a.rows() - k).applyHouseholderOnTheLeft(essential, tau(k), &scratch);
+  }
+}
+
+/// The least-squares solution R^-1 (Q^T b) after `householder_triangularize(a, b)`, as
+/// `HouseholderQR::solve` computes it (R must be invertible).
+template <int Columns>
+Eigen::Matrix<double, Columns, 1>
+solve_triangularized(const Eigen::Matrix<double, Eigen::Dynamic, Columns>& a, Eigen::VectorXd b) {
+  a.topLeftCorner(Columns, Columns)
+      .template triangularView<Eigen::Upper>()
+      .solveInPlace(b.topRows(Columns));
+  return b.topRows(Columns);
+}
+
+/// The minimum-norm least-squares solution of the n x 2 system `a` x = `b`, singular values
+/// below `threshold` times the largest counting as zero (`Eigen::JacobiSVD`'s rule): the 2 x 2
+/// R factor by Givens rotations, one row at a time, then its SVD. `Eigen::JacobiSVD` of `a`
+/// itself, with its QR preconditioners, costs a program about 9 s of compilation at -O2. (A
+/// template, `Matrix` = `Eigen::Matrix<double, Eigen::Dynamic, 2>`, so that only a program that
+/// fits compiles it.)
+template <class Matrix>
+Eigen::Vector2d minimum_norm_solution(const Matrix& a, const Eigen::VectorXd& b, double threshold) {
+  Eigen::Matrix2d r = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d qtb = Eigen::Vector2d::Zero();
+  for (Eigen::Index i = 0; i < a.rows(); ++i) {
+    double row[2] = {a(i, 0), a(i, 1)}, rhs = b(i);
+    for (int k = 0; k < 2; ++k) { // rotate row i against row k of R to zero its entry k
+      if (row[k] == 0)
+        continue;
+      const double h = std::hypot(r(k, k), row[k]), cs = r(k, k) / h, sn = row[k] / h;
+      for (int j = k; j < 2; ++j) {
+        const double t = r(k, j);
+        r(k, j) = cs * t + sn * row[j];
+        row[j] = cs * row[j] - sn * t;
+      }
+      const double t = qtb(k);
+      qtb(k) = cs * t + sn * rhs;
+      rhs = cs * rhs - sn * t;
+    }
+  }
+  Eigen::JacobiSVD<Eigen::Matrix2d> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  svd.setThreshold(threshold);
+  return svd.solve(qtb);
+}
 
 /// Renka's nodal quadratic fit of QSHEP2 (TOMS 660): the quadratic
 ///   Q(x, y) = a1 dx^2 + a2 dx dy + a3 dy^2 + a4 dx + a5 dy + f_k
@@ -97,17 +166,20 @@ Quadratic_fit_result renka_quadratic_fit(const std::vector<Neighbour>& neighbour
       for (int j = 0; j < 3; ++j)
         a(Eigen::Index(rows) + j, j) = sf;
   };
-  auto conditioned = [&](const Eigen::HouseholderQR<Matrix>& qr, double radius) {
-    if (qr.matrixQR().rows() < 5)
+  // Factorises the system in place (Q^T into the right-hand side); false if it has fewer than
+  // five rows or is ill-conditioned.
+  auto factorised_and_conditioned = [&](Matrix& system, Vector& rhs, double radius) {
+    if (system.rows() < 5)
       return false;
-    double dmin = std::abs(qr.matrixQR()(0, 0));
+    householder_triangularize<5>(system, rhs);
+    double dmin = std::abs(system(0, 0));
     for (int i = 1; i < 5; ++i)
-      dmin = std::min(dmin, std::abs(qr.matrixQR()(i, i)));
+      dmin = std::min(dmin, std::abs(system(i, i)));
     return dtol <= dmin * radius;
   };
   auto note_reads = [&]() { result.last_neighbour_read = std::min(neq, lmax - 1); };
-  auto solve = [&](const Eigen::HouseholderQR<Matrix>& qr, const Vector& b) {
-    const Eigen::Matrix<double, 5, 1> x = qr.solve(b);
+  auto solve = [&](const Matrix& qr, const Vector& qtb) {
+    const Eigen::Matrix<double, 5, 1> x = solve_triangularized<5>(qr, qtb);
     result.gx = x(3) / av;
     result.gy = x(4) / av;
   };
@@ -116,9 +188,8 @@ Quadratic_fit_result renka_quadratic_fit(const std::vector<Neighbour>& neighbour
   Vector b;
   for (;;) {
     assemble(neq, rq, false, a, b);
-    Eigen::HouseholderQR<Matrix> qr(a);
-    if (conditioned(qr, rq)) {
-      solve(qr, b); // still a full quadratic fit (exact for quadratics): `ok`
+    if (factorised_and_conditioned(a, b, rq)) {
+      solve(a, b); // still a full quadratic fit (exact for quadratics): `ok`
       note_reads();
       return result;
     }
@@ -134,17 +205,14 @@ Quadratic_fit_result renka_quadratic_fit(const std::vector<Neighbour>& neighbour
   }
   // Damping of the second partials.
   assemble(neq, rq, true, a, b);
-  {
-    Eigen::HouseholderQR<Matrix> qr(a);
-    result.status = Gradient_estimation_status::stabilized;
-    if (conditioned(qr, rq)) {
-      solve(qr, b);
-      note_reads();
-      return result;
-    }
+  result.status = Gradient_estimation_status::stabilized;
+  if (factorised_and_conditioned(a, b, rq)) {
+    solve(a, b);
+    note_reads();
+    return result;
   }
   // Degenerate: minimum-norm weighted linear fit.
-  Eigen::MatrixXd lin(static_cast<Eigen::Index>(neq), 2);
+  Eigen::Matrix<double, Eigen::Dynamic, 2> lin(static_cast<Eigen::Index>(neq), 2);
   Vector rhs(static_cast<Eigen::Index>(neq));
   for (std::size_t i = 0; i < neq; ++i) {
     const Neighbour& n = neighbours[i];
@@ -155,9 +223,7 @@ Quadratic_fit_result renka_quadratic_fit(const std::vector<Neighbour>& neighbour
   }
   // Not Eigen's CompleteOrthogonalDecomposition: on these exactly rank-deficient matrices its
   // result varied from run to run (different bits for the same input); the SVD is deterministic.
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(lin, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  svd.setThreshold(1e-8);
-  const Eigen::Vector2d x = svd.solve(rhs);
+  const Eigen::Vector2d x = minimum_norm_solution(lin, rhs, 1e-8);
   result.gx = x(0) / av;
   result.gy = x(1) / av;
   result.status = Gradient_estimation_status::degenerate_neighbourhood;
