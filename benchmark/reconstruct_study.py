@@ -10,9 +10,13 @@ and tabulates: whether the triangulation of the samples is a disk with every sam
 distances of the samples to the smooth surface, the distance of the smooth surface to the true
 surface (a fine mesh of it), and the observed convergence rate of that distance with the sample
 spacing h ~ n^(-1/2). Its performance part times every stage at 10^4, 10^5 and 10^6 samples
-(peak memory too). Writes Markdown, CSV and PNG files under --out (default benchmark/results).
+(peak memory too). Its bridging part (reconstruct_bridging.py) counts the triangles that leave
+the surface where parts of it come close in space or bend sharply, ours against CGAL's
+advancing-front reconstruction of the same samples. Writes Markdown, CSV and PNG files under
+--out (default benchmark/results).
 
 Usage: reconstruct_study.py --ddt build/bin/ddt [--quick] [--out DIR]
+                            [--part convergence|performance|bridging]
        reconstruct_study.py --write-cloud SURFACE N FILE.xyz
 """
 import argparse
@@ -330,11 +334,32 @@ def performance(args, out, scratch, machine):
     return failures
 
 
+def bridging(args, out, scratch, machine):
+    # imported here: other studies load this file by path, without its folder on sys.path
+    here = os.path.dirname(os.path.abspath(__file__))
+    sys.path.insert(0, here)
+    import reconstruct_bridging
+    data_dir = os.path.join(here, "..", "data")
+    rows = reconstruct_bridging.bridging_rows(args.ddt, data_dir, scratch, args.quick,
+                                              (run_reconstruct, write_xyz, is_disk))
+    notes = (reconstruct_bridging.__doc__.split("\n\n", 1)[1].strip() + "\n\n"
+             "Bridging triangles: centroid more than %g%% of the diagonal off the true surface. "
+             "`ddt reconstruct` with its defaults (its triangulation of the samples; the smooth "
+             "surface's vertices against the truth); CGAL 5.5's "
+             "`advancing_front_surface_reconstruction()` with its defaults. Run %s on %s."
+             % (100 * reconstruct_bridging.BRIDGE_FRACTION, machine["date"], machine["machine"]))
+    write_table(os.path.join(out, "reconstruct_bridging"), reconstruct_bridging.HEADER, rows,
+                "Reconstruction: triangles that bridge between parts of the surface", notes)
+    return []
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--ddt", help="the ddt executable (needed unless --write-cloud)")
     parser.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "results"))
     parser.add_argument("--quick", action="store_true", help="small sizes (a smoke test)")
+    parser.add_argument("--part", choices=("convergence", "performance", "bridging"),
+                        help="run only this part")
     parser.add_argument("--write-cloud", nargs=3, metavar=("SURFACE", "N", "FILE"),
                         help="only write N irregular samples of SURFACE (%s) to FILE.xyz and "
                              "its true surface to FILE_truth.off" % ", ".join(SURFACES))
@@ -355,8 +380,11 @@ def main():
     machine = {"date": datetime.date.today().isoformat(),
                "machine": "%s, %d cores, %s" % (platform.processor() or platform.machine(),
                                                 os.cpu_count(), platform.platform())}
-    failures = convergence(args, out, scratch, machine)
-    failures += performance(args, out, scratch, machine)
+    failures = []
+    for name, part in (("convergence", convergence), ("performance", performance),
+                       ("bridging", bridging)):
+        if args.part in (None, name):
+            failures += part(args, out, scratch, machine)
     for surface, noise, n, error in failures:
         print("FAILED: %s noise %g n %d: %s" % (surface, noise, n, error), file=sys.stderr)
     print("tables and figures in", out)
