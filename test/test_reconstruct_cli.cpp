@@ -102,6 +102,7 @@ TEST_F(Reconstruct_cli, help_names_every_choice) {
   const Ddt_result run = ddt({"reconstruct", "--help"});
   ASSERT_EQ(run.status, 0);
   expect_help_names_choices(run.out, DDT::Meshless_weights());
+  expect_help_names_choices(run.out, DDT::Sample_denoising());
   expect_help_names_choices(run.out, DDT::Parameter_domain_border());
   expect_help_names_choices(run.out, DDT::Reconstruction_swaps());
   expect_help_names_choices(run.out, DDT::Mesh_parameterization_method());
@@ -120,7 +121,7 @@ TEST_F(Reconstruct_cli, saddle_gives_a_disk_of_all_samples_and_a_close_smooth_su
                               path("report.json"), "--reference", path("truth.off")});
   ASSERT_EQ(run.status, 0) << run.err;
   // progress only on a terminal (python/tests/test_ddt_program.py): a pipe gets the messages
-  EXPECT_EQ(run.err.find("[2] meshless parameterization"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find("[2] denoising"), std::string::npos) << run.err;
 
   Mesh mesh;
   ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path("mesh.off"), mesh));
@@ -331,6 +332,12 @@ TEST_F(Reconstruct_cli, bad_input_exits_with_status_2_and_names_the_problem) {
   expect_error({"reconstruct", "--input", path("missing.xyz")}, "cannot open");
   write_xyz("ok.xyz", saddle(100, 6));
   expect_error({"reconstruct", "--input", path("ok.xyz"), "--neighbours", "2"}, "--neighbours");
+  expect_error({"reconstruct", "--input", path("ok.xyz"), "--denoise", "median"}, "--denoise");
+  expect_error({"reconstruct", "--input", path("ok.xyz"), "--denoise-neighbours", "5"},
+               "--denoise-neighbours");
+  expect_error(
+      {"reconstruct", "--input", path("ok.xyz"), "--denoise", "none", "--denoise-neighbours", "30"},
+      "--denoise-neighbours applies to --denoise auto or jet only");
   expect_error({"reconstruct", "--input", path("ok.xyz"), "--surface", "nurbs"}, "--surface");
   expect_error({"reconstruct", "--input", path("ok.xyz"), "--surface", "clough-tocher",
                 "--control-points", "8"},

@@ -1,6 +1,7 @@
 // reconstruct_surface_from_points(): the stages in order, a plane reproduced by the B-spline fit,
 // the Clough-Tocher surface through the samples, the parallel run equal to the sequential one bit
-// for bit, and failures that stop at the failing stage with a message.
+// for bit, and failures that stop at the failing stage with a message; the noise pre-pass
+// (estimate_sample_noise() against the noise put in, smoothing of noisy samples only).
 #include "test_random.h"
 
 #include <ddt_instantiations/reconstruct_surface_from_points_epick.h>
@@ -57,7 +58,8 @@ TEST(Reconstruct_surface, runs_the_stages_in_order_and_fills_each_result) {
   options.remesh_resolution = 9;
   const auto r = DDT::reconstruct_surface_from_points(points, options, Stage_log{&calls});
   ASSERT_TRUE(r.success()) << r.message;
-  const Stage order[] = {Stage::meshless_parameterization,
+  const Stage order[] = {Stage::denoising,
+                         Stage::meshless_parameterization,
                          Stage::triangulation,
                          Stage::edge_swaps,
                          Stage::mesh_parameterization,
@@ -122,6 +124,82 @@ TEST(Reconstruct_surface, the_parallel_run_is_the_sequential_one_bit_for_bit) {
     EXPECT_EQ(sequential.surface.point(v), parallel.surface.point(v));
 }
 
+/// The paraboloid patch with Gaussian noise of deviation sigma on z (Box-Muller).
+std::vector<Point_3> noisy_patch(int k, std::uint64_t seed, double sigma) {
+  Portable_rng rng(seed + 100);
+  std::vector<Point_3> points = patch(k, seed, paraboloid);
+  for (Point_3& p : points) {
+    const double u = rng.uniform(1e-12, 1), v = rng.uniform(0, 1);
+    p = Point_3(p.x(), p.y(), p.z() + sigma * std::sqrt(-2 * std::log(u)) * std::cos(2 * M_PI * v));
+  }
+  return points;
+}
+
+double rms_off_the_paraboloid(const std::vector<Point_3>& points) {
+  double sum = 0;
+  for (const Point_3& p : points)
+    sum += CGAL::square(p.z() - paraboloid(p.x(), p.y()));
+  return std::sqrt(sum / double(points.size()));
+}
+
+TEST(Reconstruct_surface, the_noise_estimate_finds_the_noise_not_the_curvature) {
+  // Spacing of a 40 x 40 jittered grid: about 1/40. Clean: the jets, quadratic over a tilted
+  // plane, fit the paraboloid to its third-order terms. Noisy: the estimate is the noise's
+  // deviation, a little less (the jet follows part of it; the patch is almost normal to z).
+  const DDT::Sample_noise_estimate clean = DDT::estimate_sample_noise(patch(40, 7, paraboloid));
+  EXPECT_EQ(clean.probes, 1600u);
+  EXPECT_LT(clean.ratio(), 1e-3);
+  EXPECT_NEAR(clean.spacing, 1. / 40, 0.3 / 40);
+  for (double sigma : {0.0005, 0.002, 0.006}) {
+    const DDT::Sample_noise_estimate noisy = DDT::estimate_sample_noise(noisy_patch(40, 7, sigma));
+    EXPECT_GT(noisy.noise, 0.8 * sigma) << sigma;
+    EXPECT_LT(noisy.noise, 1.05 * sigma) << sigma;
+    EXPECT_NEAR(noisy.ratio(), noisy.noise / noisy.spacing, 1e-15);
+  }
+  // probes spread over the input: every 20th sample
+  EXPECT_EQ(DDT::estimate_sample_noise(patch(40, 7, paraboloid), 24, 80).probes, 80u);
+  EXPECT_EQ(DDT::estimate_sample_noise(patch(2, 7, paraboloid)).probes, 0u); // too few samples
+}
+
+TEST(Reconstruct_surface, automatic_denoising_smooths_noisy_samples_only) {
+  DDT::Surface_reconstruction_options automatic, none;
+  none.denoising = DDT::Sample_denoising::none;
+  // Clean samples: no smoothing, the same surface as without the pre-pass.
+  const std::vector<Point_3> clean = patch(30, 8, paraboloid);
+  const auto a = DDT::reconstruct_surface_from_points(clean, automatic);
+  const auto b = DDT::reconstruct_surface_from_points(clean, none);
+  ASSERT_TRUE(a.success() && b.success()) << a.message << b.message;
+  EXPECT_TRUE(a.denoised_samples.empty());
+  EXPECT_LT(a.noise.ratio(), DDT::automatic_denoising_threshold / 100);
+  EXPECT_EQ(b.noise.probes, 0u);
+  ASSERT_EQ(a.surface.number_of_vertices(), b.surface.number_of_vertices());
+  for (auto v : a.surface.vertices())
+    EXPECT_EQ(a.surface.point(v), b.surface.point(v));
+  // Noise of 0.3 of the spacing (sigma = 0.01, spacing 1/30): smoothed, closer to the true
+  // surface than the input, each sample still a vertex.
+  const std::vector<Point_3> noisy = noisy_patch(30, 8, 0.01);
+  const auto c = DDT::reconstruct_surface_from_points(noisy, automatic);
+  ASSERT_TRUE(c.success()) << c.message;
+  EXPECT_GT(c.noise.ratio(), DDT::automatic_denoising_threshold);
+  ASSERT_EQ(c.denoised_samples.size(), noisy.size());
+  EXPECT_LT(rms_off_the_paraboloid(c.denoised_samples), 0.5 * rms_off_the_paraboloid(noisy));
+  ASSERT_EQ(c.triangulation.number_of_vertices(), noisy.size());
+  for (std::size_t i = 0; i < noisy.size(); ++i)
+    EXPECT_EQ(c.triangulation.point(DDT::Surface_reconstruction<K>::Mesh::Vertex_index(
+                  DDT::Surface_reconstruction<K>::Mesh::size_type(i))),
+              c.denoised_samples[i]);
+  // the distances are those of the input samples
+  EXPECT_EQ(c.sample_distances.rms, DDT::distances_to_mesh(noisy, c.surface).rms);
+  // jet smoothing asked for: smoothed even when clean, and moved by third-order terms only
+  DDT::Surface_reconstruction_options jet;
+  jet.denoising = DDT::Sample_denoising::jet_smoothing;
+  const auto d = DDT::reconstruct_surface_from_points(clean, jet);
+  ASSERT_TRUE(d.success()) << d.message;
+  ASSERT_EQ(d.denoised_samples.size(), clean.size());
+  EXPECT_NE(d.denoised_samples, clean);
+  EXPECT_LT(rms_off_the_paraboloid(d.denoised_samples), 1e-3 / 30);
+}
+
 TEST(Reconstruct_surface, refused_options_run_no_stage) {
   DDT::Surface_reconstruction_options options;
   options.border = DDT::Parameter_domain_border::circle;
@@ -152,8 +230,9 @@ TEST(Reconstruct_surface, a_closed_surface_stops_at_the_meshless_stage) {
                                                       Stage_log{&calls});
   EXPECT_EQ(r.status, Status::meshless_parameterization_failed);
   EXPECT_NE(r.message.find("meshless parameterization failed"), std::string::npos);
-  ASSERT_EQ(calls.size(), 1u); // begun, never finished
-  EXPECT_EQ(calls[0], std::make_pair(Stage::meshless_parameterization, false));
+  ASSERT_EQ(calls.size(), 3u); // the pre-pass done, the meshless stage begun, never finished
+  EXPECT_EQ(calls[1], std::make_pair(Stage::denoising, true));
+  EXPECT_EQ(calls[2], std::make_pair(Stage::meshless_parameterization, false));
 }
 
 // Every list of names: names and enumerators distinct, each name read back as its enumerator.
@@ -193,6 +272,7 @@ TEST(Reconstruct_surface, a_collinear_triangle_on_the_border_refuses_the_energy_
 
 TEST(Reconstruct_surface, choice_names_round_trip) {
   expect_names_round_trip<DDT::Reconstruction_swaps>();
+  expect_names_round_trip<DDT::Sample_denoising>();
   expect_names_round_trip<DDT::Reconstructed_surface>();
   expect_names_round_trip<DDT::Remesh_pattern>();
   expect_names_round_trip<DDT::Mesh_parameterization_method>();

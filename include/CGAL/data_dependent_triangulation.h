@@ -30,6 +30,7 @@
 #include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_2.h>
 #include <CGAL/Data_dependent_triangulation/Thin_plate_energy_criterion_3.h>
 #include <CGAL/Data_dependent_triangulation/anneal_triangulation_2.h>
+#include <CGAL/Data_dependent_triangulation/denoise_samples.h>
 #include <CGAL/Data_dependent_triangulation/estimate_gradients_global_energy.h>
 #include <CGAL/Data_dependent_triangulation/estimate_gradients_local_fit.h>
 #include <CGAL/Data_dependent_triangulation/estimate_gradients_minimum_curvature.h>

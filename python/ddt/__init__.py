@@ -356,7 +356,8 @@ def _count(name, value):
     return int(value)
 
 
-def reconstruct(points, *, neighbours=16, weights="shape-preserving", power=1.0, border="square",
+def reconstruct(points, *, denoise="auto", denoise_neighbours=24, neighbours=16,
+                weights="shape-preserving", power=1.0, border="square",
                 flips="mean-curvature", parameterization="mean-value", remesh=None,
                 remesh_resolution=None, area_smoothing=0, surface="bspline-fit",
                 control_points=None, smoothing=None, relative_smoothing=None,
@@ -364,12 +365,14 @@ def reconstruct(points, *, neighbours=16, weights="shape-preserving", power=1.0,
     """A smooth surface from a point cloud sampled on a disk-like surface (Hormann's pipeline).
 
     The stages and the options are those of ``ddt reconstruct`` (see ``ddt reconstruct
-    --help``): (1) a meshless parameterization of the samples (Floater-Reimers; ``neighbours``,
-    ``weights``, ``power``, ``border``), (2) the Delaunay triangulation of the parameter points
-    lifted to the samples, (3) edge swaps lowering a discrete curvature or the Clough-Tocher
-    energy (``flips``: "mean-curvature", "gaussian-curvature", "absolute-curvature",
-    "total-curvature", "energy", "none"), (4) a mesh parameterization through CGAL
-    (``parameterization``: "mean-value", "tutte", "conformal", "authalic",
+    --help``): (0) with noisy samples, CGAL's jet smoothing of them (``denoise``: "auto", when
+    local jet fits find noise of at least 0.1 of the sample spacing, "jet" always, "none";
+    ``denoise_neighbours``), (1) a meshless parameterization of the samples (Floater-Reimers;
+    ``neighbours``, ``weights``, ``power``, ``border``), (2) the Delaunay triangulation of the
+    parameter points lifted to the samples, (3) edge swaps lowering a discrete curvature or the
+    Clough-Tocher energy (``flips``: "mean-curvature", "gaussian-curvature",
+    "absolute-curvature", "total-curvature", "energy", "none"), (4) a mesh parameterization
+    through CGAL (``parameterization``: "mean-value", "tutte", "conformal", "authalic",
     "iterative-authalic", "lscm", "arap"), (5) a regular remesh in the parameter domain
     (``remesh``: "grid", "subdivision", "triangle"; ``remesh_resolution``,
     ``area_smoothing``), (6) a smooth surface (``surface``: "bspline-fit", "bspline-interpolation",
@@ -401,6 +404,8 @@ def reconstruct(points, *, neighbours=16, weights="shape-preserving", power=1.0,
     if points.ndim != 2 or points.shape[1] != 3:
         raise ValueError(f"points must have shape (n, 3), got {points.shape}")
     settings = _ddt.ReconstructionSettings()
+    settings.denoise = str(denoise)
+    settings.denoise_neighbours = _count("denoise_neighbours", denoise_neighbours)
     settings.neighbours = _count("neighbours", neighbours)
     settings.weights = str(weights)
     settings.power = float(power)

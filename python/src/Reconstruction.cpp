@@ -21,6 +21,8 @@ template <class Choice> Choice named(const std::string& option, const std::strin
 
 DDT::Surface_reconstruction_options reconstruction_options(const Reconstruction_settings& s) {
   DDT::Surface_reconstruction_options o;
+  o.denoising = named<DDT::Sample_denoising>("denoise", s.denoise);
+  o.denoising_neighbours = s.denoise_neighbours;
   o.neighbours = s.neighbours;
   o.weights = named<DDT::Meshless_weights>("weights", s.weights);
   o.inverse_distance_power = s.power;

@@ -22,6 +22,8 @@ typedef DDT::Surface_reconstruction<K> Reconstruction;
 
 /// The choices by name, and the numbers; 0 and empty mean the library's defaults.
 struct Reconstruction_settings {
+  std::string denoise = "auto";
+  std::size_t denoise_neighbours = 24;
   std::size_t neighbours = 16;
   std::string weights = "shape-preserving";
   double power = 1;

@@ -287,7 +287,17 @@ py::dict surface_report(const Reconstruction& r, const DDT::Surface_reconstructi
 
 py::dict reconstruction_report(const Reconstruction& r,
                                const DDT::Surface_reconstruction_options& o) {
-  py::dict meshless, remesh, report;
+  py::dict denoising, meshless, remesh, report;
+  denoising["method"] = DDT::choice_name(o.denoising);
+  denoising["smoothed"] = !r.denoised_samples.empty();
+  if (o.denoising != DDT::Sample_denoising::none) {
+    denoising["neighbours"] = o.denoising_neighbours;
+    denoising["probes"] = r.noise.probes;
+    denoising["noise_estimate"] = r.noise.noise;
+    denoising["average_spacing"] = r.noise.spacing;
+    denoising["noise_to_spacing"] = r.noise.ratio();
+    denoising["threshold"] = DDT::automatic_denoising_threshold;
+  }
   meshless["boundary_points"] = r.meshless.boundary.size();
   meshless["local_triangles"] = r.meshless.number_of_local_triangles;
   meshless["flipped_local_triangles"] = r.meshless.number_of_flipped_local_triangles;
@@ -296,6 +306,7 @@ py::dict reconstruction_report(const Reconstruction& r,
   remesh["degenerate_uv_triangles"] = r.remesh_result.degenerate_triangles;
   remesh["area_ratio_before"] = r.remesh_result.area_ratio_before;
   remesh["area_ratio_after"] = r.remesh_result.area_ratio_after;
+  report["denoising"] = denoising;
   report["meshless_parameterization"] = meshless;
   report["triangulation"] = triangulation_report(r, o);
   report["mesh_parameterization"] = parameterization_report(r, o);
@@ -374,6 +385,8 @@ PYBIND11_MODULE(_ddt, m) {
 
   py::class_<Reconstruction_settings>(m, "ReconstructionSettings")
       .def(py::init<>())
+      .def_readwrite("denoise", &Reconstruction_settings::denoise)
+      .def_readwrite("denoise_neighbours", &Reconstruction_settings::denoise_neighbours)
       .def_readwrite("neighbours", &Reconstruction_settings::neighbours)
       .def_readwrite("weights", &Reconstruction_settings::weights)
       .def_readwrite("power", &Reconstruction_settings::power)

@@ -81,9 +81,9 @@ def test_reconstruct_shows_every_stage_and_keeps_notes_on_their_own_lines(tmp_pa
     assert status == 0, text
     lines = text.splitlines()
     stages = [line.split(" ... ")[0] for line in lines if line.startswith("[")]
-    assert stages == ["[1] read", "[2] meshless parameterization", "[3] triangulation",
-                      "[4] edge swaps", "[5] mesh parameterization", "[6] remeshing",
-                      "[7] smooth surface", "[8] distances"], text
+    assert stages == ["[1] read", "[2] denoising", "[3] meshless parameterization",
+                      "[4] triangulation", "[5] edge swaps", "[6] mesh parameterization",
+                      "[7] remeshing", "[8] smooth surface", "[9] distances"], text
     assert all(line.endswith(" s") for line in lines if line.startswith("[")), text
     assert any(line.startswith("note: ") and "faces not used" in line for line in lines), text
     quiet, text = run_on_a_terminal(["reconstruct", "--quiet", "--input", scan])

@@ -131,6 +131,30 @@ def test_the_result_holds_every_stage():
             <= r["report"]["triangulation"]["edge_swaps"]["cost_before"])
 
 
+def test_noisy_samples_are_smoothed_and_clean_ones_left_alone():
+    # Gaussian noise of 0.3 of the spacing (1/30) on z: the estimate is about the noise put in,
+    # and the smoothed run's surface is nearer the true paraboloid than the run without it.
+    rng = np.random.default_rng(9)
+    clean = cloud(30, 8)
+    noisy = clean + np.column_stack([np.zeros((900, 2)), 0.01 * rng.standard_normal(900)])
+    smoothed = ddt.reconstruct(noisy)
+    plain = ddt.reconstruct(noisy, denoise="none")
+    d = smoothed["report"]["denoising"]
+    assert d["method"] == "auto" and d["smoothed"] and d["probes"] == 900
+    assert 0.8 * 0.01 < d["noise_estimate"] < 1.05 * 0.01
+    assert d["noise_to_spacing"] > d["threshold"] == 0.1
+    assert plain["report"]["denoising"] == {"method": "none", "smoothed": False}
+
+    def off_truth(r):
+        v = r["surface"]["vertices"]
+        return np.sqrt(np.mean((v[:, 2] - paraboloid(v[:, :2])) ** 2))
+    assert off_truth(smoothed) < 0.8 * off_truth(plain)
+    kept = ddt.reconstruct(clean)
+    assert not kept["report"]["denoising"]["smoothed"]
+    assert np.array_equal(kept["surface"]["vertices"],
+                          ddt.reconstruct(clean, denoise="none")["surface"]["vertices"])
+
+
 def with_nan(points, row):
     points[row, 1] = np.nan
     return points
@@ -153,6 +177,8 @@ def sphere(n):
     (cloud(10, 6), {"smoothing": 1.0, "relative_smoothing": 1.0}, "not both"),
     (cloud(10, 6), {"power": 0.5}, "inverse-distance"),
     (cloud(10, 6), {"neighbours": 2}, "neighbours"),
+    (cloud(10, 6), {"denoise": "median"}, "unknown denoise 'median'"),
+    (cloud(10, 6), {"denoise_neighbours": 5}, "pre-pass must be between 6 and 200"),
     (cloud(10, 6), {"neighbours": -1}, "non-negative integer"),
 ])
 def test_bad_input_raises_value_error_naming_the_problem(points, options, message):

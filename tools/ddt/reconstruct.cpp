@@ -63,11 +63,12 @@ const char* const reconstruct_usage_text =
     "usage: ddt reconstruct --input CLOUD [options]\n"
     "\n"
     "From a point cloud sampled on a disk-like surface to a triangulation of the samples, a\n"
-    "regular remesh and a smooth surface (Hormann's pipeline): meshless parameterization\n"
-    "(Floater-Reimers), Delaunay triangulation of the parameter points lifted to the samples,\n"
-    "edge swaps that lower a discrete curvature (or the Clough-Tocher energy), mesh\n"
-    "parameterization through CGAL, remeshing in the parameter domain, and a cubic B-spline\n"
-    "surface (or the C1 Clough-Tocher surface of the triangulation).\n";
+    "regular remesh and a smooth surface (Hormann's pipeline): jet smoothing of noisy samples\n"
+    "(CGAL), meshless parameterization (Floater-Reimers), Delaunay triangulation of the\n"
+    "parameter points lifted to the samples, edge swaps that lower a discrete curvature (or the\n"
+    "Clough-Tocher energy), mesh parameterization through CGAL, remeshing in the parameter\n"
+    "domain, and a cubic B-spline surface (or the C1 Clough-Tocher surface of the\n"
+    "triangulation).\n";
 
 const char* const reconstruct_exit_text =
     "\n"
@@ -100,8 +101,13 @@ po::options_description input_output_options() {
 }
 
 po::options_description meshless_options() {
-  po::options_description options = option_group("meshless parameterization");
+  po::options_description options = option_group("noise pre-pass and meshless parameterization");
   options.add_options()
+    ("denoise", value("D"),
+     "auto (default: CGAL's jet smoothing of the samples when local jet fits find noise of at "
+     "least 0.1 of the sample spacing), jet (always), none")
+    ("denoise-neighbours", value("K"),
+     "nearest neighbours of the jet fits (default 24, 6 to 200)")
     ("neighbours", value("K"), "nearest neighbours per sample (default 16, at least 3)")
     ("weights", value("W"), "shape-preserving (default), mean-value, uniform, inverse-distance")
     ("power", value("P"), "inverse-distance power (default 1: chord length; 0.5 centripetal)");
@@ -170,8 +176,12 @@ std::string reconstruct_usage() {
   return s + reconstruct_exit_text;
 }
 
-/// The options of the meshless parameterization and of the edge swaps.
+/// The options of the noise pre-pass, the meshless parameterization and the edge swaps.
 void parse_triangulation_options(const Options& options, DDT::Surface_reconstruction_options& p) {
+  p.denoising = parse_choice<DDT::Sample_denoising>(options, "--denoise");
+  p.denoising_neighbours = options.get_integer("--denoise-neighbours", 6, 200, 24);
+  if (options.has("--denoise-neighbours") && p.denoising == DDT::Sample_denoising::none)
+    throw Input_error("--denoise-neighbours applies to --denoise auto or jet only");
   p.neighbours = options.get_integer("--neighbours", 3, 200, 16);
   p.weights = parse_choice<DDT::Meshless_weights>(options, "--weights");
   p.inverse_distance_power = parse_number(options, "--power", 1, 0, 10);
@@ -417,6 +427,20 @@ Reconstruction run_pipeline(const Reconstruct_options& o, const std::vector<Poin
   return r;
 }
 
+Json_object denoising_json(const Reconstruct_options& o, const Reconstruction& r) {
+  Json_object denoising;
+  denoising.add("method", DDT::choice_name(o.pipeline.denoising))
+      .add("smoothed", !r.denoised_samples.empty());
+  if (o.pipeline.denoising != DDT::Sample_denoising::none)
+    denoising.add("neighbours", o.pipeline.denoising_neighbours)
+        .add("probes", r.noise.probes)
+        .add("noise_estimate", r.noise.noise)
+        .add("average_spacing", r.noise.spacing)
+        .add("noise_to_spacing", r.noise.ratio())
+        .add("threshold", DDT::automatic_denoising_threshold);
+  return denoising;
+}
+
 Json_object meshless_json(const Reconstruct_options& o, const Reconstruction& r) {
   const DDT::Surface_reconstruction_options& p = o.pipeline;
   return Json_object()
@@ -539,7 +563,8 @@ int reconstruct_command(const std::vector<std::string>& args) {
                      CGAL::square(box.zmax() - box.zmin())));
 
   const Reconstruction r = run_pipeline(o, points, stages);
-  report.add("meshless_parameterization", meshless_json(o, r))
+  report.add("denoising", denoising_json(o, r))
+      .add("meshless_parameterization", meshless_json(o, r))
       .add("triangulation", triangulation_json(o, r))
       .add("mesh_parameterization", parameterization_json(o, r))
       .add("remesh", remesh_json(o, r))

@@ -5,6 +5,7 @@
 #define CGAL_DATA_DEPENDENT_TRIANGULATION_SURFACE_RECONSTRUCTION_OPTIONS_H
 
 #include <CGAL/Data_dependent_triangulation/Choice_names.h>
+#include <CGAL/Data_dependent_triangulation/denoise_samples.h>
 #include <CGAL/Data_dependent_triangulation/meshless_parameterization.h>
 #include <CGAL/Data_dependent_triangulation/parameterize_disk_mesh.h>
 #include <CGAL/Data_dependent_triangulation/remesh_in_parameter_domain.h>
@@ -52,6 +53,10 @@ enum class Reconstructed_surface {
 /// The choices of `reconstruct_surface_from_points()`: what Hormann's pipeline does at each
 /// stage. The defaults are those of the `ddt reconstruct` program.
 struct Surface_reconstruction_options {
+  /// (0) the noise pre-pass
+  Sample_denoising denoising = Sample_denoising::automatic;
+  /// (0) nearest neighbours of the jet fits of the noise estimate and of the smoothing (6 to 200)
+  std::size_t denoising_neighbours = 24;
   /// (1) nearest neighbours per sample of the meshless parameterization, at least 3
   std::size_t neighbours = 16;
   /// (1) the meshless convex-combination weights
@@ -117,6 +122,8 @@ inline std::string check_options(const Surface_reconstruction_options& options) 
   auto in = [](std::size_t x, std::size_t low, std::size_t high) {
     return x == 0 || (x >= low && x <= high);
   };
+  if (options.denoising_neighbours < 6 || options.denoising_neighbours > 200)
+    return "the number of neighbours of the noise pre-pass must be between 6 and 200";
   if (options.neighbours < 3 || options.neighbours > 200)
     return "the number of neighbours must be between 3 and 200";
   if (!(options.inverse_distance_power >= 0 && options.inverse_distance_power <= 10))

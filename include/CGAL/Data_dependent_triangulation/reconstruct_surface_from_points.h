@@ -45,6 +45,7 @@ namespace Data_dependent_triangulation {
 /// \ingroup PkgDataDependentTriangulationPipeline
 /// The stages of `reconstruct_surface_from_points()`, in their order.
 enum class Reconstruction_stage {
+  denoising,                 ///< (0) `estimate_sample_noise()`, `CGAL::jet_smooth_point_set()`
   meshless_parameterization, ///< (1) `meshless_parameterize()`
   triangulation,             ///< (2) `triangulate_parameterized_points()`
   edge_swaps,                ///< (3) `flip_degenerate_triangles()`, `optimize_triangle_mesh()`,
@@ -59,6 +60,8 @@ enum class Reconstruction_stage {
 /// The stage's name, e.g. "meshless parameterization".
 inline const char* stage_name(Reconstruction_stage stage) {
   switch (stage) {
+  case Reconstruction_stage::denoising:
+    return "denoising";
   case Reconstruction_stage::meshless_parameterization:
     return "meshless parameterization";
   case Reconstruction_stage::triangulation:
@@ -135,6 +138,14 @@ template <class Kernel> struct Surface_reconstruction {
 
   Surface_reconstruction_status status = Surface_reconstruction_status::success; ///< outcome
   std::string message; ///< why it failed (naming samples where it can); empty on success
+
+  /// \name (0) The noise pre-pass
+  /// @{
+  Sample_noise_estimate noise; ///< what `estimate_sample_noise()` found (zeros if not run)
+  /// the jet-smoothed samples, which stages 1 to 6 used; empty if the samples were not smoothed
+  /// (the distances of stage 7 are those of the input samples in either case)
+  std::vector<Point_3> denoised_samples;
+  /// @}
 
   /// \name (1) Meshless parameterization
   /// @{
@@ -264,6 +275,29 @@ private:
   std::vector<Coordinates> coordinates_;
   std::vector<Projector> projectors_;
 };
+
+/// The noise pre-pass: the estimate (unless `none`), then jet smoothing if asked or if the
+/// estimate is at least `automatic_denoising_threshold` of the spacing. Samples with a non-finite
+/// coordinate are left to the meshless stage's checks (no estimate, no smoothing).
+template <class ConcurrencyTag, class Kernel>
+bool denoising_stage(const std::vector<typename Kernel::Point_3>& points,
+                     const Surface_reconstruction_options& o, Surface_reconstruction<Kernel>& r) {
+  if (o.denoising == Sample_denoising::none)
+    return true;
+  for (const typename Kernel::Point_3& p : points)
+    if (!(std::isfinite(to_double(p.x())) && std::isfinite(to_double(p.y())) &&
+          std::isfinite(to_double(p.z()))))
+      return true;
+  r.noise = estimate_sample_noise(points, o.denoising_neighbours);
+  const bool smooth = o.denoising == Sample_denoising::jet_smoothing ||
+                      (r.noise.probes > 0 && r.noise.ratio() >= automatic_denoising_threshold);
+  if (smooth && points.size() > o.denoising_neighbours) {
+    r.denoised_samples = points;
+    CGAL::jet_smooth_point_set<ConcurrencyTag>(r.denoised_samples,
+                                               unsigned(o.denoising_neighbours));
+  }
+  return true;
+}
 
 template <class ConcurrencyTag, class Kernel>
 bool meshless_stage(const std::vector<typename Kernel::Point_3>& points,
@@ -525,14 +559,17 @@ struct Ignore_reconstruction_stages {
 \ingroup PkgDataDependentTriangulationPipeline
 
 Hormann's pipeline from a point cloud sampled on a disk-like surface to a smooth surface:
-(1) the meshless parameterization of the samples (Floater-Reimers), (2) the Delaunay
-triangulation of the parameter points lifted to the samples, (3) edge swaps that lower a
-discrete curvature or the Clough-Tocher thin-plate energy (the degenerate triangles of collinear
-samples swapped away before, the border chords after),
-(4) a mesh parameterization through CGAL's `Surface_mesh_parameterization`, (5) a regular
-remesh in the parameter domain, (6) a cubic B-spline surface (fitted to the samples or
-interpolating the quad remesh) or the C<sup>1</sup> Clough-Tocher surface over the optimized
-triangulation, sampled into a mesh, and (7) the distances of the samples to that mesh.
+(0) with noisy samples (`Sample_denoising::automatic`: the noise that `estimate_sample_noise()`
+finds is at least `automatic_denoising_threshold` = 0.1 of the sample spacing),
+`CGAL::jet_smooth_point_set()` of the samples, which stages 1 to 6 then use (sample i stays
+vertex i, at its smoothed position), (1) the meshless parameterization of the samples
+(Floater-Reimers), (2) the Delaunay triangulation of the parameter points lifted to the samples, (3)
+edge swaps that lower a discrete curvature or the Clough-Tocher thin-plate energy (the degenerate
+triangles of collinear samples swapped away before, the border chords after), (4) a mesh
+parameterization through CGAL's `Surface_mesh_parameterization`, (5) a regular remesh in the
+parameter domain, (6) a cubic B-spline surface (fitted to the samples or interpolating the quad
+remesh) or the C<sup>1</sup> Clough-Tocher surface over the optimized triangulation, sampled into a
+mesh, and (7) the distances of the (input) samples to that mesh.
 
 Each stage is one of the package's functions; this one composes them with the choices of
 `options` and stops at the first stage that fails, with a status and a message that names the
@@ -575,10 +612,14 @@ reconstruct_surface_from_points(const std::vector<Point_3>& points,
     observer(stage, true, r);
     return true;
   };
+  run(Stage::denoising,
+      [&] { return internal::denoising_stage<ConcurrencyTag>(points, options, r); });
+  // Stages 1 to 6 see the smoothed samples if there are any; the distances are the input's.
+  const std::vector<Point_3>& samples = r.denoised_samples.empty() ? points : r.denoised_samples;
   std::vector<typename Kernel::Point_2> uv;
   if (!run(Stage::meshless_parameterization,
-           [&] { return internal::meshless_stage<ConcurrencyTag>(points, options, uv, r); }) ||
-      !run(Stage::triangulation, [&] { return internal::triangulation_stage(points, uv, r); }))
+           [&] { return internal::meshless_stage<ConcurrencyTag>(samples, options, uv, r); }) ||
+      !run(Stage::triangulation, [&] { return internal::triangulation_stage(samples, uv, r); }))
     return r;
   uv = std::vector<typename Kernel::Point_2>(); // free the memory before the swaps
   r.min_angle_before_swaps = internal::min_angle_degrees(r.triangulation);
@@ -588,7 +629,7 @@ reconstruct_surface_from_points(const std::vector<Point_3>& points,
            [&] { return internal::mesh_parameterization_stage(options, r); }) ||
       !run(Stage::remeshing, [&] { return internal::remesh_stage(options, r); }) ||
       !run(Stage::smooth_surface,
-           [&] { return internal::smooth_surface_stage<ConcurrencyTag>(points, options, r); }))
+           [&] { return internal::smooth_surface_stage<ConcurrencyTag>(samples, options, r); }))
     return r;
   run(Stage::distances, [&] { return internal::distances_stage(points, r); });
   return r;
