@@ -156,8 +156,9 @@ TEST(Reconstruct_surface, the_noise_estimate_finds_the_noise_not_the_curvature) 
     EXPECT_LT(noisy.noise, 1.05 * sigma) << sigma;
     EXPECT_NEAR(noisy.ratio(), noisy.noise / noisy.spacing, 1e-15);
   }
-  // probes spread over the input: every 20th sample
+  // probes spread over the input: every 20th sample, every 3rd (ceil(1600 / 700))
   EXPECT_EQ(DDT::estimate_sample_noise(patch(40, 7, paraboloid), 24, 80).probes, 80u);
+  EXPECT_EQ(DDT::estimate_sample_noise(patch(40, 7, paraboloid), 24, 700).probes, 534u);
   EXPECT_EQ(DDT::estimate_sample_noise(patch(2, 7, paraboloid)).probes, 0u); // too few samples
 }
 

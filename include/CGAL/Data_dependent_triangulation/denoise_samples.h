@@ -72,9 +72,9 @@ struct Sample_noise_estimate {
 
 /// \ingroup PkgDataDependentTriangulationPipeline
 /// Estimates the noise of `points` from degree-2 jet fits (`CGAL::Monge_via_jet_fitting`) at
-/// `probes` of them, evenly spread in input order (all of them if fewer), each over its
-/// `neighbours` nearest samples. Deterministic. Needs at least `neighbours` + 1 >= 7 points;
-/// returns zeros otherwise.
+/// at most `probes` of them, every ceil(n / probes)-th in input order, each over its
+/// `neighbours` nearest samples; a fit that is not finite (a degenerate neighbourhood) is not
+/// counted. Deterministic. Needs at least `neighbours` + 1 >= 7 points; returns zeros otherwise.
 template <class Point_3>
 Sample_noise_estimate estimate_sample_noise(const std::vector<Point_3>& points,
                                             std::size_t neighbours = 24,
@@ -91,7 +91,7 @@ Sample_noise_estimate estimate_sample_noise(const std::vector<Point_3>& points,
   for (const Point_3& q : points)
     p.emplace_back(to_double(q.x()), to_double(q.y()), to_double(q.z()));
   const typename Search::Tree tree(p.begin(), p.end());
-  const std::size_t stride = n > probes ? n / probes : 1;
+  const std::size_t stride = (n + probes - 1) / probes;
   std::vector<double> distances;
   double spacing = 0;
   for (std::size_t i = 0; i < n; i += stride) {
@@ -106,10 +106,15 @@ Sample_noise_estimate estimate_sample_noise(const std::vector<Point_3>& points,
       six += std::sqrt(CGAL::squared_distance(p[i], local[a]));
     Monge_via_jet_fitting<K> fitter;
     const auto monge = fitter(local.begin(), local.end(), 2, 2);
-    distances.push_back(std::sqrt(CGAL::squared_distance(p[i], monge.origin())));
+    const double distance = std::sqrt(CGAL::squared_distance(p[i], monge.origin()));
+    if (!std::isfinite(distance))
+      continue;
+    distances.push_back(distance);
     spacing += six / 6;
     ++estimate.probes;
   }
+  if (distances.empty())
+    return estimate;
   std::nth_element(distances.begin(), distances.begin() + distances.size() / 2, distances.end());
   estimate.noise = distances[distances.size() / 2] / 0.6745; // 0.6745: median |x| of N(0, 1)
   estimate.spacing = spacing / double(estimate.probes);
