@@ -13,8 +13,6 @@
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
-#include <CGAL/jet_smooth_point_set.h>
-#include <CGAL/tags.h>
 
 #include <algorithm>
 #include <array>

@@ -25,6 +25,7 @@
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/jet_smooth_point_set.h>
 #include <CGAL/tags.h>
 
 #include <boost/property_map/property_map.hpp>
