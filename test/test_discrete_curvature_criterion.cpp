@@ -3,6 +3,7 @@
 // lifted, sphere and cylinder meshes.
 
 #include <CGAL/Data_dependent_triangulation/Discrete_curvature_criterion_3.h>
+#include <CGAL/Data_dependent_triangulation/internal/Mean_curvature_double_stage.h>
 #include <CGAL/Data_dependent_triangulation/optimize_triangle_mesh.h>
 
 #include <CGAL/Delaunay_triangulation_2.h>
@@ -20,9 +21,11 @@
 #include "test_random.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -391,6 +394,220 @@ TEST(Discrete_curvature_criterion_3, epeck_and_epick_make_the_same_decisions) {
     }
     EXPECT_GT(compared, 50);
   }
+}
+
+// ------------------------------------------------------------------------------------------------
+// The double stage of absolute_mean_curvature against MPFR
+
+// A number of 300 bits: the differences and products of the doubles below are exact in it, the
+// square roots and arc tangents within 2^-299 relative; the reference for the double stage,
+// written independently of the package's templates.
+struct Mp {
+  mpfr_t v;
+  Mp() {
+    mpfr_init2(v, 300);
+    mpfr_set_zero(v, 1);
+  }
+  explicit Mp(double x) : Mp() { mpfr_set_d(v, x, MPFR_RNDN); }
+  Mp(const Mp& other) : Mp() { mpfr_set(v, other.v, MPFR_RNDN); }
+  Mp& operator=(const Mp& other) {
+    mpfr_set(v, other.v, MPFR_RNDN);
+    return *this;
+  }
+  ~Mp() { mpfr_clear(v); }
+};
+Mp operator+(const Mp& x, const Mp& y) {
+  Mp r;
+  mpfr_add(r.v, x.v, y.v, MPFR_RNDN);
+  return r;
+}
+Mp operator-(const Mp& x, const Mp& y) {
+  Mp r;
+  mpfr_sub(r.v, x.v, y.v, MPFR_RNDN);
+  return r;
+}
+Mp operator*(const Mp& x, const Mp& y) {
+  Mp r;
+  mpfr_mul(r.v, x.v, y.v, MPFR_RNDN);
+  return r;
+}
+
+typedef std::array<double, 3> D3;
+typedef std::array<Mp, 3> M3;
+
+M3 minus(const D3& q, const D3& p) {
+  return {{Mp(q[0]) - Mp(p[0]), Mp(q[1]) - Mp(p[1]), Mp(q[2]) - Mp(p[2])}};
+}
+M3 cross(const M3& a, const M3& b) {
+  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+}
+Mp dot(const M3& a, const M3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// |q - p| times the angle between the normals of (p, q, r) and (q, p, s).
+Mp mp_bending(const D3& p, const D3& q, const D3& r, const D3& s) {
+  const M3 n1 = cross(minus(q, p), minus(r, p)), n2 = cross(minus(p, q), minus(s, q));
+  const M3 w = cross(n1, n2);
+  Mp sine, angle, length;
+  mpfr_sqrt(sine.v, dot(w, w).v, MPFR_RNDN);
+  mpfr_atan2(angle.v, sine.v, dot(n1, n2).v, MPFR_RNDN);
+  const M3 e = minus(q, p);
+  mpfr_sqrt(length.v, dot(e, e).v, MPFR_RNDN);
+  return length * angle;
+}
+
+// The change of the absolute mean curvature of the swap (a, b) -> (c, d), after minus before,
+// halved; outer[i] null on a border side. Sides c->a, b->c, a->d, d->b.
+double mp_mean_curvature_change(const D3& a, const D3& b, const D3& c, const D3& d,
+                                const std::array<const D3*, 4>& outer, double& magnitude) {
+  Mp before = mp_bending(a, b, c, d), after = mp_bending(d, c, a, b);
+  const std::array<std::array<const D3*, 4>, 4> sides = {
+      {{{&c, &a, &b, &d}}, {{&b, &c, &a, &d}}, {{&a, &d, &b, &c}}, {{&d, &b, &a, &c}}}};
+  for (int i = 0; i < 4; ++i)
+    if (outer[i] != nullptr) {
+      before = before + mp_bending(*sides[i][0], *sides[i][1], *sides[i][2], *outer[i]);
+      after = after + mp_bending(*sides[i][0], *sides[i][1], *sides[i][3], *outer[i]);
+    }
+  magnitude = mpfr_get_d((before + after).v, MPFR_RNDN);
+  Mp change = after - before;
+  mpfr_div_ui(change.v, change.v, 2, MPFR_RNDN);
+  return mpfr_get_d(change.v, MPFR_RNDN);
+}
+
+// The eight points of a swap configuration: a, b, c, d and the outer apexes of the sides.
+struct Double_swap {
+  std::array<D3, 8> p;
+  std::array<bool, 4> border = {{false, false, false, false}};
+  std::array<const D3*, 4> outer() const {
+    std::array<const D3*, 4> o;
+    for (int i = 0; i < 4; ++i)
+      o[i] = border[i] ? nullptr : &p[4 + i];
+    return o;
+  }
+};
+
+// A terrain-like quadrilateral around the unit square, heights of amplitude `height`.
+Double_swap random_swap(Portable_rng& rng, double height) {
+  const double corner[8][2] = {{1, 0},     {-1, 0},     {0, 1},      {0, -1},
+                               {0.9, 0.9}, {-0.9, 0.9}, {0.9, -0.9}, {-0.9, -0.9}};
+  Double_swap s;
+  for (int i = 0; i < 8; ++i)
+    s.p[i] = {{corner[i][0] * rng.uniform(0.5, 2) + rng.uniform(-0.2, 0.2),
+               corner[i][1] * rng.uniform(0.5, 2) + rng.uniform(-0.2, 0.2),
+               height * rng.uniform(-1, 1)}};
+  for (int i = 0; i < 4; ++i)
+    s.border[i] = rng.integer(0, 5) == 0;
+  return s;
+}
+
+// Invariant under the quarter turn (x, y) -> (-y, x) (exact in double), which maps a -> c ->
+// b -> d -> a and the faces before the swap to those after it: an exact tie.
+Double_swap symmetric_swap(Portable_rng& rng) {
+  const double x = rng.uniform(0.5, 1.5), y = rng.uniform(-0.3, 0.3), h = rng.uniform(-1, 1);
+  const double ox = rng.uniform(0.8, 1.5), oy = rng.uniform(0.8, 1.5), t = rng.uniform(-1, 1);
+  auto turn = [](const D3& q) { return D3{{-q[1], q[0], q[2]}}; };
+  Double_swap s;
+  s.p[0] = {{x, y, h}};
+  s.p[2] = turn(s.p[0]);
+  s.p[1] = turn(s.p[2]);
+  s.p[3] = turn(s.p[1]);
+  s.p[4] = {{ox, oy, t}}; // across c -> a
+  s.p[5] = turn(s.p[4]);  // across b -> c
+  s.p[7] = turn(s.p[5]);  // across d -> b
+  s.p[6] = turn(s.p[7]);  // across a -> d
+  return s;
+}
+
+// Every enclosure of the double stage contains the MPFR value; a decided rise is a rise.
+// `slack` receives the largest |change - reference| / bound seen.
+void check_double_stage(const Double_swap& s, int& enclosed, int& rises, int& undecided,
+                        double* slack = nullptr) {
+  namespace I = DDT::internal;
+  const auto outer = s.outer();
+  double magnitude;
+  const double reference =
+      mp_mean_curvature_change(s.p[0], s.p[1], s.p[2], s.p[3], outer, magnitude);
+  double change, bound;
+  if (!I::bounded_mean_curvature_change(s.p[0], s.p[1], s.p[2], s.p[3], outer, change, bound)) {
+    ++undecided;
+    return;
+  }
+  // The reference is within a relative 2^-290 of the exact value, far inside any bound here.
+  ASSERT_LE(std::abs(change - reference), bound)
+      << "change " << change << " reference " << reference << " bound " << bound;
+  ++enclosed;
+  if (slack != nullptr && bound > 0)
+    *slack = std::max(*slack, std::abs(change - reference) / bound);
+  double approximate;
+  if (I::mean_curvature_certainly_rises(s.p[0], s.p[1], s.p[2], s.p[3], outer, approximate)) {
+    ASSERT_GT(reference, std::ldexp(magnitude, -250)) << "a tie or a fall decided as a rise";
+    EXPECT_EQ(approximate, change);
+    ++rises;
+  } else
+    ++undecided;
+}
+
+TEST(Discrete_curvature_criterion_3, mean_curvature_double_stage_encloses_the_mpfr_value) {
+  Portable_rng rng(31);
+  int enclosed = 0, rises = 0, undecided = 0;
+  double slack = 0;
+  for (int i = 0; i < 6000; ++i) {
+    Double_swap s = random_swap(rng, std::ldexp(1., rng.integer(-30, 2)));
+    const int e = rng.integer(-60, 60); // the cost is homogeneous: signs do not change
+    for (D3& p : s.p)
+      for (double& x : p)
+        x = std::ldexp(x, e);
+    check_double_stage(s, enclosed, rises, undecided, &slack);
+  }
+  std::cout << "random swaps: " << enclosed << " enclosed (" << rises << " certain rises), "
+            << undecided << " not certain rises; largest error / bound " << slack << "\n";
+  EXPECT_GT(rises, 2000); // the stage decides most rises
+  EXPECT_GT(enclosed, 5500);
+}
+
+TEST(Discrete_curvature_criterion_3, mean_curvature_double_stage_on_ties_and_near_ties) {
+  Portable_rng rng(32);
+  int enclosed = 0, rises = 0, undecided = 0;
+  int tie_rises = 0;
+  for (int i = 0; i < 3000; ++i) {
+    Double_swap s = symmetric_swap(rng);
+    // The exact tie: never a rise.
+    int tie_enclosed = 0, tie_undecided = 0;
+    check_double_stage(s, tie_enclosed, tie_rises, tie_undecided);
+    // One coordinate moved by 1 to 2^20 units in the last place: near-ties of either sign.
+    const int point = rng.integer(0, 7), axis = rng.integer(0, 2);
+    double& x = s.p[std::size_t(point)][std::size_t(axis)];
+    const double ulp = std::nextafter(x, std::numeric_limits<double>::infinity()) - x;
+    const double ulps = double(rng.integer(1, 1 << rng.integer(0, 20)));
+    x += (rng.integer(0, 1) ? ulps : -ulps) * ulp;
+    check_double_stage(s, enclosed, rises, undecided);
+  }
+  EXPECT_EQ(tie_rises, 0);
+  std::cout << "near-ties: " << enclosed << " enclosed (" << rises << " certain rises), "
+            << undecided << " undecided\n";
+  // Planar configurations (z = 0): the change is exactly zero, never a rise.
+  for (int i = 0; i < 500; ++i) {
+    Double_swap s = random_swap(rng, 0);
+    check_double_stage(s, enclosed, tie_rises, undecided);
+  }
+  EXPECT_EQ(tie_rises, 0);
+}
+
+// Degenerate triangles (c on the line a b, or an outer apex on its side): no bound, or a correct
+// one.
+TEST(Discrete_curvature_criterion_3, mean_curvature_double_stage_on_degenerate_triangles) {
+  Portable_rng rng(33);
+  int enclosed = 0, rises = 0, undecided = 0;
+  for (int i = 0; i < 2000; ++i) {
+    Double_swap s = random_swap(rng, 0.5);
+    const double t = rng.uniform(0, 1);
+    D3& moved = i % 2 ? s.p[2] : s.p[4]; // c on a b, or the apex across c -> a on c a
+    const D3& p = i % 2 ? s.p[0] : s.p[2];
+    const D3& q = i % 2 ? s.p[1] : s.p[0];
+    for (int k = 0; k < 3; ++k)
+      moved[std::size_t(k)] = p[std::size_t(k)] + t * (q[std::size_t(k)] - p[std::size_t(k)]);
+    check_double_stage(s, enclosed, rises, undecided);
+  }
+  EXPECT_GT(undecided, 0);
 }
 
 // ------------------------------------------------------------------------------------------------

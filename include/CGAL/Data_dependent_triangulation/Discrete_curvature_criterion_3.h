@@ -7,6 +7,7 @@
 #include <CGAL/Data_dependent_triangulation/Swap_configuration.h>
 #include <CGAL/Data_dependent_triangulation/internal/Discrete_curvature.h>
 #include <CGAL/Data_dependent_triangulation/internal/Filtered_decision.h>
+#include <CGAL/Data_dependent_triangulation/internal/Mean_curvature_double_stage.h>
 #include <CGAL/FPU.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/assertions.h>
@@ -23,6 +24,7 @@
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
+#include <utility>
 
 namespace CGAL {
 namespace Data_dependent_triangulation {
@@ -82,9 +84,14 @@ interval bounds, using its monotonicity and a relative safety margin of 2^-40 fo
 error). `comparison` is `SMALLER` only when the interval of the change of cost lies below zero, so
 the cost certainly decreases; `LARGER` when it lies above; otherwise `EQUAL`: near-ties (the
 interval contains 0) never swap, and `number_of_filter_failures()` counts them (an exact zero,
-as on planar meshes for `absolute_mean_curvature`, is not counted). As every swap of the flipper
-then strictly lowers a cost that only depends on the triangulation, and a mesh has finitely many
-triangulations, the flipper terminates.
+as on planar meshes for `absolute_mean_curvature`, is not counted). For `absolute_mean_curvature` on
+points whose coordinates are doubles, a first stage computes the change once in plain double with
+a certified error bound and answers `LARGER` when the bound proves that the cost rises (the common
+answer near a local optimum); it never answers otherwise, so the swaps made and their order are
+those of the interval stage alone (a `LARGER` of this stage carries the double value as its
+approximate decrease; where the interval would have contained zero it is not counted as a filter
+failure). As every swap of the flipper then strictly lowers a cost that only depends on the
+triangulation, and a mesh has finitely many triangulations, the flipper terminates.
 
 A model of `SwapCriterion`, for `optimize_triangle_mesh()`. `uses_vertex_rings` is `true`: the
 evaluation depends on the one-rings of `a`, `b`, `c`, `d`, so after each swap the flipper revisits
@@ -146,12 +153,20 @@ public:
   /// edge `(c, d)` does not exist
   template <class VertexHandle, class Point>
   Swap_evaluation evaluate(const Swap_configuration<VertexHandle, Point>& q) const {
-    Interval change = Interval::largest(); // after - before
+    const Quadrilateral r = quadrilateral(q);
     Swap_evaluation result;
+    double rise;
+    if (cost_ == Discrete_curvature_cost::absolute_mean_curvature &&
+        mean_curvature_certainly_rises(r, rise)) {
+      result.comparison = LARGER; // the double stage: no swap, so no queue position either
+      result.approximate_decrease = -rise;
+      return result;
+    }
+    Interval change = Interval::largest(); // after - before
     // No exact stage (the costs are transcendental): what the intervals cannot decide is EQUAL.
     result.comparison = internal::filtered_decision(
         [&] {
-          change = cost_change<Interval>(q);
+          change = cost_change<Interval>(r);
           return CGAL::compare(change, Interval(0));
         },
         [] { return EQUAL; }, &filter_failures_);
@@ -165,7 +180,7 @@ public:
   template <class VertexHandle, class Point>
   double approximate_decrease(const Swap_configuration<VertexHandle, Point>& q) const {
     Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
-    return -cost_change<double>(q);
+    return -cost_change<double>(quadrilateral(q));
   }
 
   /// `true` for `absolute_mean_curvature`, whose evaluation reads only the quadrilateral and its
@@ -293,20 +308,46 @@ private:
     return r;
   }
 
+  // The coordinates of v, if they are doubles exactly: always with Epick, and with Epeck where
+  // its lazy values are doubles.
+  bool exact_double_coordinates(vertex_descriptor v, internal::Coordinates_3<double>& out) const {
+    const auto& p = get(vpm_, v);
+    const std::pair<double, double> x = CGAL::to_interval(traits_.compute_x_3_object()(p));
+    const std::pair<double, double> y = CGAL::to_interval(traits_.compute_y_3_object()(p));
+    const std::pair<double, double> z = CGAL::to_interval(traits_.compute_z_3_object()(p));
+    out = {{x.first, y.first, z.first}};
+    return x.first == x.second && y.first == y.second && z.first == z.second;
+  }
+
+  // The double stage of absolute_mean_curvature (Mean_curvature_double_stage.h): true if the
+  // cost certainly rises; `rise` receives the double value of the change.
+  bool mean_curvature_certainly_rises(const Quadrilateral& r, double& rise) const {
+    typedef internal::Coordinates_3<double> C;
+    std::array<C, 8> p; // a, b, c, d, then the outer apexes
+    std::array<const C*, 4> outer = {{nullptr, nullptr, nullptr, nullptr}};
+    bool exact = true;
+    for (int i = 0; i < 4; ++i)
+      exact = exact && exact_double_coordinates(r.v[i], p[i]);
+    for (int i = 0; i < 4 && exact; ++i) {
+      const halfedge_descriptor across = opposite(r.side[i], mesh_);
+      if (is_border(across, mesh_))
+        continue;
+      exact = exact_double_coordinates(third(across), p[4 + i]);
+      outer[i] = &p[4 + i];
+    }
+    return exact && internal::mean_curvature_certainly_rises(p[0], p[1], p[2], p[3], outer, rise);
+  }
+
   // cost after - cost before.
-  template <class NT, class VertexHandle, class Point>
-  NT cost_change(const Swap_configuration<VertexHandle, Point>& q) const {
-    const Quadrilateral r = quadrilateral(q);
+  template <class NT> NT cost_change(const Quadrilateral& r) const {
     typedef internal::Coordinates_3<NT> C;
     const C a = coordinates<NT>(r.v[0]), b = coordinates<NT>(r.v[1]), c = coordinates<NT>(r.v[2]),
             d = coordinates<NT>(r.v[3]);
 
-    // Bending |e| beta of the six changed edges, before and after (zero for a border side). The
-    // sides in the faces they belong to before (a, b, c) / (b, a, d) and after (a, d, c) /
-    // (b, c, d), each against its unchanged outer face (q, p, o).
+    // Bending |e| beta of the six changed edges, before and after (zero for a border side), each
+    // side against its unchanged outer face (q, p, o).
     std::array<NT, 4> side_before, side_after;
-    const std::array<std::array<const C*, 4>, 4> sides = {
-        {{{&c, &a, &b, &d}}, {{&b, &c, &a, &d}}, {{&a, &d, &b, &c}}, {{&d, &b, &a, &c}}}};
+    const auto sides = internal::swap_sides(a, b, c, d);
     for (int i = 0; i < 4; ++i) {
       const halfedge_descriptor across = opposite(r.side[i], mesh_);
       if (is_border(across, mesh_)) {
