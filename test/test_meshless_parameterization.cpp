@@ -656,6 +656,44 @@ TEST(Meshless_parameterization, parallel_equals_sequential_bit_for_bit) {
 }
 #endif
 
+// With Parallel_tag the errors and messages are those of the sequential run, in its order (a
+// disconnected or degenerate cloud reports that, not its boundary; a closed one reports its
+// missing boundary).
+#ifdef CGAL_LINKED_WITH_TBB
+TEST(Meshless_parameterization, parallel_reports_the_errors_of_the_sequential_run) {
+  std::vector<std::vector<SC::Point_3>> clouds;
+  const Cloud disk = make_disk_cloud(63, 20, 80, saddle);
+  clouds.push_back(disk.points);
+  for (const auto& q : make_disk_cloud(64, 20, 80, saddle).points)
+    clouds.back().emplace_back(q.x() + 100, q.y(), q.z()); // two components
+  clouds.emplace_back();
+  for (int i = 0; i < 30; ++i)
+    clouds.back().emplace_back(i, 0, 0); // collinear neighbourhoods
+  clouds.back().emplace_back(1000, 1000, 0);
+  Portable_rng rng(72);
+  clouds.emplace_back();
+  while (clouds.back().size() < 400) { // a sphere: no border
+    const double x = rng.uniform(-1, 1), y = rng.uniform(-1, 1), z = rng.uniform(-1, 1);
+    const double r = std::sqrt(x * x + y * y + z * z);
+    if (r > 0.1 && r < 1)
+      clouds.back().emplace_back(x / r, y / r, z / r);
+  }
+  const std::array<Status, 3> expected = {{Status::disconnected_neighbourhood_graph,
+                                           Status::degenerate_neighbourhood,
+                                           Status::boundary_not_found}};
+  for (std::size_t c = 0; c < clouds.size(); ++c) {
+    std::vector<SC::Point_2> uv;
+    const auto np = DDT::parameters::number_of_neighbours(c == 1 ? 4 : 12);
+    const auto s = DDT::meshless_parameterize<CGAL::Sequential_tag>(clouds[c], uv, np);
+    const auto p = DDT::meshless_parameterize<CGAL::Parallel_tag>(clouds[c], uv, np);
+    EXPECT_EQ(s.status, expected[c]) << s.message;
+    EXPECT_EQ(p.status, s.status);
+    EXPECT_EQ(p.message, s.message);
+    EXPECT_TRUE(uv.empty());
+  }
+}
+#endif
+
 // The iterative solve stops at a relative residual of 1e-12 (2-norm); the matrix is a
 // well-conditioned M-matrix at this size, so the parameter points agree with the LU solve to
 // 1e-9 (a thousandth of a millionth of the domain), and the quality counts are the same.
