@@ -148,7 +148,8 @@ public:
 
   /// See `SwapCriterion`: `compare(cost after, cost before)`, certified (see above). The
   /// approximate decrease is the midpoint of the certified interval of `cost before - cost
-  /// after` (the double evaluation if the interval is unbounded).
+  /// after` (the double evaluation if the interval is unbounded, or if the double stage
+  /// decided).
   /// \pre `(a, b)` is an interior edge of the mesh with faces `(a, b, c)` and `(b, a, d)`, and the
   /// edge `(c, d)` does not exist
   template <class VertexHandle, class Point>
