@@ -3,10 +3,12 @@ follow the surface where parts of it come close in space or bend sharply?
 
 Cases: two steep peaks side by side (their flanks face each other across a narrow valley), a thin
 fold (a sheet bent back on itself, the arms `gap` apart), three faces of a box meeting at a
-corner (two creases and a cone point), and the vertices of the bundled scans (their own meshes as
-the truth). For `ddt reconstruct` (defaults) and CGAL's advancing-front reconstruction of the
-same samples (reconstruct_advancing_front.cpp, CGAL's defaults) it counts the bridging triangles:
-those whose centroid is more than 1% of the bounding-box diagonal off the true surface.
+corner (two creases and a cone point), two separate pieces (a dome and a wavy square a third of
+the dome's radius apart: `ddt reconstruct` reconstructs each on its own), and the vertices of the
+bundled scans (their own meshes as the truth). For `ddt reconstruct` (defaults) and CGAL's
+advancing-front reconstruction of the same samples (reconstruct_advancing_front.cpp, CGAL's
+defaults) it counts the bridging triangles: those whose centroid is more than 1% of the
+bounding-box diagonal off the true surface.
 
 Distances to the true surface are distances to a lattice on each of its triangles (fine meshes
 of the analytic surfaces), of spacing at most 0.1% of the diagonal: they overestimate the exact
@@ -106,6 +108,33 @@ def corner_truth():
     return np.vstack(points), np.vstack(faces)
 
 
+def dome(s, t):
+    """The unit disk (polar parameters) -> a dome of height 0.3."""
+    x, y = s * np.cos(t), s * np.sin(t)
+    return np.c_[x, y, 0.3 * (1 - x ** 2 - y ** 2)]
+
+
+def wavy_square(s, t, gap=1 / 3):
+    """[0, 1]^2 -> a wavy square `gap` beyond the dome's rim along x."""
+    return np.c_[1 + gap + s, t - 0.5, 0.1 * np.sin(2 * math.pi * s) * np.cos(math.pi * t)]
+
+
+def pieces_samples(n, rng):
+    """Uniform random parameters, the pieces' shares by their plane areas (pi and 1)."""
+    on_dome = int(round(n * math.pi / (math.pi + 1)))
+    r, a = np.sqrt(rng.random(on_dome)), 2 * math.pi * rng.random(on_dome)
+    square = wavy_square(rng.random(n - on_dome), rng.random(n - on_dome))
+    samples = np.vstack([dome(r, a), square])
+    return samples[rng.permutation(n)]  # interleaved, as a scanner's file may be
+
+
+def pieces_truth():
+    u = np.linspace(0, 1, 301)
+    first = grid_mesh(dome, u, 2 * math.pi * np.linspace(0, 1, 1201))
+    second = grid_mesh(wavy_square, u, u)
+    return np.vstack([first[0], second[0]]), np.vstack([first[1], second[1] + len(first[0])])
+
+
 def read_off(path):
     with open(path) as f:
         words = [w for line in f if not line.startswith("#") for w in line.split()]
@@ -124,6 +153,8 @@ def cases(data_dir, rng, quick):
     for samples, gap in ((n, 0.06), (3 * n, 0.06)):
         s, t = rng.random(samples), rng.random(samples)
         out.append(("fold gap %g, %d" % (gap, samples), fold_point(s, t, gap), fold_truth(gap)))
+    # after the folds, so that the earlier cases keep their samples
+    out.append(("two pieces, %d" % n, pieces_samples(n, rng), pieces_truth()))
     for scan in ("nefertiti", "patch-01", "mushroom"):
         path = os.path.join(data_dir, scan + ".off")
         if os.path.exists(path):
@@ -192,8 +223,9 @@ def run_ours(ddt, scratch, name, samples, truth, run_reconstruct):
     points, faces = read_off(os.path.join(scratch, name + "_mesh.off"))
     triangles, bridges, worst, all_used = triangulation_measures(points, faces, truth)
     surface = truth.relative_distances(read_off(report["surface_file"])[0])
+    parts = report.get("component_reports", [report])  # one report per piece, or the run's
     return ["ddt reconstruct", triangles, bridges, worst, report["disk"], all_used,
-            report["mesh_parameterization"]["flipped_triangles"],
+            sum(part["mesh_parameterization"]["flipped_triangles"] for part in parts),
             100 * math.sqrt((surface ** 2).mean()), 100 * surface.max(), round(seconds, 3), ""]
 
 

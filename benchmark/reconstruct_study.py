@@ -17,7 +17,7 @@ advancing-front reconstruction of the same samples. Writes Markdown, CSV and PNG
 
 Usage: reconstruct_study.py --ddt build/bin/ddt [--quick] [--out DIR]
                             [--part convergence|performance|bridging]
-       reconstruct_study.py --write-cloud SURFACE N FILE.xyz
+       reconstruct_study.py --write-cloud SURFACE|pieces N FILE.xyz
 """
 import argparse
 import csv
@@ -167,6 +167,32 @@ def is_disk(nv, faces):
             len(seen) == len(adjacency))
 
 
+def face_components(faces):
+    """The faces grouped by the connected components of the mesh (sharing a vertex)."""
+    parent = {}
+
+    def root(v):
+        while parent.setdefault(v, v) != v:
+            parent[v] = parent[parent[v]]
+            v = parent[v]
+        return v
+    for f in faces:
+        for v in f[1:]:
+            parent[root(v)] = root(f[0])
+    groups = {}
+    for f in faces:
+        groups.setdefault(root(f[0]), []).append(f)
+    return list(groups.values())
+
+
+def every_piece_a_disk(nv, faces, pieces):
+    """Whether the mesh has `pieces` components, each a disk, and uses every vertex."""
+    groups = face_components(faces)
+    used = {v for f in faces for v in f}
+    return (len(groups) == pieces and len(used) == nv and
+            all(is_disk(len({v for f in g for v in f}), g) for g in groups))
+
+
 def run_reconstruct(ddt, folder, name, points, extra, reference=None):
     cloud = os.path.join(folder, name + ".xyz")
     write_xyz(cloud, points)
@@ -185,7 +211,8 @@ def run_reconstruct(ddt, folder, name, points, extra, reference=None):
     with open(report) as f:
         r = json.load(f)
     nv, faces = read_off_faces(mesh)
-    r["disk"] = is_disk(nv, faces)
+    pieces = r.get("components", 1)
+    r["disk"] = is_disk(nv, faces) if pieces == 1 else every_piece_a_disk(nv, faces, pieces)
     r["all_samples_vertices"] = nv == len(points)
     r["surface_file"] = surface
     return r, ""
@@ -344,6 +371,8 @@ def bridging(args, out, scratch, machine):
                                               (run_reconstruct, write_xyz, is_disk))
     notes = (reconstruct_bridging.__doc__.split("\n\n", 1)[1].strip() + "\n\n"
              "Bridging triangles: centroid more than %g%% of the diagonal off the true surface. "
+             "Disk: the triangulation is a topological disk (for the two pieces: two components, "
+             "each a disk). "
              "`ddt reconstruct` with its defaults (its triangulation of the samples; the smooth "
              "surface's vertices against the truth); CGAL 5.5's "
              "`advancing_front_surface_reconstruction()` with its defaults. Run %s on %s."
@@ -351,6 +380,19 @@ def bridging(args, out, scratch, machine):
     write_table(os.path.join(out, "reconstruct_bridging"), reconstruct_bridging.HEADER, rows,
                 "Reconstruction: triangles that bridge between parts of the surface", notes)
     return []
+
+
+def write_pieces_cloud(n, path):
+    """The bridging study's two separate pieces (a dome and a wavy square, samples interleaved)
+    and their true surfaces, as --write-cloud writes a surface."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import reconstruct_bridging
+    write_xyz(path, reconstruct_bridging.pieces_samples(n, np.random.default_rng(1)))
+    points, faces = reconstruct_bridging.pieces_truth()
+    with open(os.path.splitext(path)[0] + "_truth.off", "w") as out:
+        out.write("OFF\n%d %d 0\n" % (len(points), len(faces)))
+        out.writelines("%.17g %.17g %.17g\n" % tuple(q) for q in points)
+        out.writelines("3 %d %d %d\n" % tuple(f) for f in faces)
 
 
 def main():
@@ -361,9 +403,13 @@ def main():
     parser.add_argument("--part", choices=("convergence", "performance", "bridging"),
                         help="run only this part")
     parser.add_argument("--write-cloud", nargs=3, metavar=("SURFACE", "N", "FILE"),
-                        help="only write N irregular samples of SURFACE (%s) to FILE.xyz and "
-                             "its true surface to FILE_truth.off" % ", ".join(SURFACES))
+                        help="only write N irregular samples of SURFACE (%s, or pieces: the "
+                             "bridging study's two separate pieces) to FILE.xyz and its true "
+                             "surface to FILE_truth.off" % ", ".join(SURFACES))
     args = parser.parse_args()
+    if args.write_cloud and args.write_cloud[0] == "pieces":
+        write_pieces_cloud(int(args.write_cloud[1]), args.write_cloud[2])
+        return 0
     if args.write_cloud:
         surface, n, path = args.write_cloud
         f, domain = SURFACES[surface]

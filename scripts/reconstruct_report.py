@@ -17,6 +17,8 @@ plt = report.plt
 RUNS = [
     ("reconstruct_wigley", "Wigley-type hull, 3000 irregular samples (synthetic, truth known)",
      "the true hull surface (wigley_truth.off)"),
+    ("reconstruct_pieces", "two separate pieces in one cloud, a dome and a wavy square, 3000 "
+     "interleaved samples (synthetic, truth known)", "the true surfaces (pieces_truth.off)"),
     ("reconstruct_nefertiti", "nefertiti.off vertices (299, a scanned face)",
      "the scan mesh data/nefertiti.off"),
     ("reconstruct_mushroom", "mushroom.off vertices (2337)", "the scan mesh data/mushroom.off"),
@@ -184,7 +186,10 @@ def section(report_dir):
              "parameterization (square border), a quad remesh, and a cubic B-spline fitted to "
              "the samples with thin-plate smoothing. 'reference': the distance of the sampled "
              "smooth surface to the true surface (the synthetic hull) or to the original mesh "
-             "(the scans, whose vertices are the samples). patch-01 is a CAD part with sharp 90 degree "
+             "(the scans, whose vertices are the samples). The cloud of two pieces is "
+             "reconstructed piece by piece (the connected components of the 16-nearest-neighbour "
+             "graph): its angle distortion is given per piece, the other numbers for both. "
+             "patch-01 is a CAD part with sharp 90 degree "
              "edges, which a smooth bicubic surface rounds off: its distances are about 1% of its "
              "size.", "",
              "| samples | n | swaps | mean curvature before → after | angle distortion (deg, "
@@ -192,13 +197,18 @@ def section(report_dir):
              "rms / max distance surface → reference | bounding box diagonal | seconds |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for name, what, _, r in runs:
-        swaps = r["triangulation"]["edge_swaps"]
-        mp = r["mesh_parameterization"]
+        # a cloud of several pieces: one report per piece; the costs are sums over the edges
+        parts = r.get("component_reports", [r])
+        swaps = [p["triangulation"]["edge_swaps"] for p in parts]
+        mp = [p["mesh_parameterization"] for p in parts]
         ref = r.get("reference", {}).get("surface_to_reference")
+        before, after = (sum(s[key] for s in swaps) if all(key in s for s in swaps) else None
+                         for key in ("cost_before", "cost_after"))
+        distortion = " / ".join(fmt(m["mean_angle_distortion_deg"]) for m in mp)
         lines.append(
-            f"| {what} | {r['samples']} | {swaps.get('swaps', 0)} | "
-            f"{fmt(swaps.get('cost_before'))} → {fmt(swaps.get('cost_after'))} | "
-            f"{fmt(mp['mean_angle_distortion_deg'])} | {mp['flipped_triangles']} | "
+            f"| {what} | {r['samples']} | {sum(s.get('swaps', 0) for s in swaps)} | "
+            f"{fmt(before)} → {fmt(after)} | "
+            f"{distortion} | {sum(m['flipped_triangles'] for m in mp)} | "
             f"{fmt(r['rms_distance'])} / {fmt(r['max_distance'])} | "
             + (f"{fmt(ref['rms'])} / {fmt(ref['max'])}" if ref else "-")
             + f" | {fmt(r.get('bounding_box_diagonal'))} | {fmt(r['seconds']['total'], 3)} |")

@@ -2,8 +2,9 @@
 # The main job: builds the ddt tool, fits the Clough-Tocher spline to the bundled data sets (the two
 # problems of Sharma and Sha (2006) and Franke's 100 nodes) over the Delaunay, the paper's and the
 # data-dependent (ddt optimize) triangulations, and writes build/report/report.md with energy
-# tables and pictures, then reconstructs smooth surfaces from point clouds (a synthetic hull and the
-# vertices of three scans). Usage: scripts/run_main_job.sh
+# tables and pictures, then reconstructs smooth surfaces from point clouds (a synthetic hull, two
+# separate synthetic pieces in one cloud, and the vertices of three scans).
+# Usage: scripts/run_main_job.sh
 # With DDT_EXE set, that executable is used and nothing is built; DDT_REPORT_DIR overrides the
 # output folder (default build/report).
 set -euo pipefail
@@ -85,8 +86,9 @@ fit franke_100_stencil --input data/franke_100.csv --query "$out/stencil_queries
 optimize franke_100_ddt_stencil --input data/franke_100.csv --query "$out/stencil_queries.csv" \
   --query-gradients --query-out "$out/franke_100_ddt_stencil.csv"
 
-# Point clouds to smooth surfaces (ddt reconstruct): a synthetic Wigley-type hull with its true
-# surface, and the vertices of three meshes of CGAL's data set (the meshes are the references).
+# Point clouds to smooth surfaces (ddt reconstruct): a synthetic Wigley-type hull and a cloud of
+# two separate pieces with their true surfaces, and the vertices of three meshes of CGAL's data set
+# (the meshes are the references).
 reconstruct() { # reconstruct NAME INPUT REFERENCE
   run reconstruct "reconstruct_$1" --input "$2" --reference "$3" --quiet \
     --uv-out "$out/reconstruct_$1_uv.off" --mesh-out "$out/reconstruct_$1_mesh.off" \
@@ -94,6 +96,9 @@ reconstruct() { # reconstruct NAME INPUT REFERENCE
 }
 /usr/bin/python3 benchmark/reconstruct_study.py --write-cloud wigley 3000 "$out/wigley.xyz"
 reconstruct wigley "$out/wigley.xyz" "$out/wigley_truth.off"
+# two separate pieces in one file, reconstructed one by one into one output of each kind
+/usr/bin/python3 benchmark/reconstruct_study.py --write-cloud pieces 3000 "$out/pieces.xyz"
+reconstruct pieces "$out/pieces.xyz" "$out/pieces_truth.off"
 for scan in nefertiti mushroom patch-01; do
   reconstruct "$scan" "data/$scan.off" "data/$scan.off"
 done

@@ -1,8 +1,8 @@
 // End-to-end tests of `ddt reconstruct` (Hormann's pipeline): synthetic surfaces with known ground
 // truth, sampled irregularly, must give a disk with every sample a vertex and smooth surfaces
-// that approach the truth as the sampling densifies; real scans reconstruct; bad input (closed
-// surfaces, several components, NaN, duplicates, too few points) exits with status 2 and a
-// message naming the problem.
+// that approach the truth as the sampling densifies; real scans reconstruct; separate pieces are
+// reconstructed one by one into one output; bad input (closed surfaces, holes, NaN, duplicates,
+// too few points) exits with status 2 and a message naming the problem.
 #include "ddt_cli_fixture.h"
 #include "test_random.h"
 #include "test_working_directory.h"
@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -155,6 +156,69 @@ TEST_F(Reconstruct_cli, saddle_gives_a_disk_of_all_samples_and_a_close_smooth_su
   expect_stage_seconds(r, run,
                        {"meshless parameterization", "triangulation", "edge swaps",
                         "mesh parameterization", "remeshing", "smooth surface", "total"});
+}
+
+TEST_F(Reconstruct_cli, separate_pieces_give_one_output_and_a_report_per_piece) {
+  // Two saddles far apart, their samples interleaved: piece 0 at even lines, piece 1 at odd.
+  const std::vector<Point_3> first = saddle(500, 21), second = saddle(300, 22);
+  std::vector<Point_3> points;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    points.push_back(first[i]);
+    if (i < second.size())
+      points.emplace_back(second[i].x() + 10, second[i].y(), second[i].z());
+  }
+  write_xyz("two.xyz", points);
+  const Ddt_result run =
+      ddt({"reconstruct", "--input", path("two.xyz"), "--mesh-out", path("mesh.off"), "--uv-out",
+           path("uv.off"), "--surface-out", path("surface.off"), "--report", path("report.json")});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.err.find("(2 components)"), std::string::npos) << run.err;
+
+  // sample i is vertex i; every triangle within one piece; two disks side by side in uv
+  Mesh mesh, uv, surface;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path("mesh.off"), mesh));
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path("uv.off"), uv));
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path("surface.off"), surface));
+  ASSERT_EQ(mesh.number_of_vertices(), points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    EXPECT_EQ(mesh.point(Mesh::Vertex_index(Mesh::size_type(i))), points[i]) << i;
+  auto second_piece = [&](Mesh::Vertex_index v) { return mesh.point(v).x() > 5; };
+  double first_u_max = -1e300, second_u_min = 1e300;
+  for (Mesh::Vertex_index v : mesh.vertices()) {
+    if (second_piece(v))
+      second_u_min = std::min(second_u_min, uv.point(v).x());
+    else
+      first_u_max = std::max(first_u_max, uv.point(v).x());
+  }
+  EXPECT_LT(first_u_max, second_u_min);
+  for (Mesh::Face_index f : mesh.faces()) {
+    std::set<bool> pieces;
+    for (Mesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      pieces.insert(second_piece(v));
+    EXPECT_EQ(pieces.size(), 1u);
+  }
+  // the surface follows both saddles (the vertical offset bounds the distance)
+  for (Mesh::Vertex_index v : surface.vertices()) {
+    const Point_3& p = surface.point(v);
+    const double x = p.x() > 5 ? p.x() - 10 : p.x();
+    EXPECT_LT(std::abs(p.z() - 0.5 * (x * x - p.y() * p.y())), 0.02) << p;
+  }
+
+  const auto r = report(path("report.json"));
+  EXPECT_EQ(r.get<std::size_t>("components"), 2u);
+  std::vector<std::size_t> samples, first_samples;
+  double sum_of_squares = 0;
+  for (const auto& part : r.get_child("component_reports")) {
+    samples.push_back(part.second.get<std::size_t>("samples"));
+    first_samples.push_back(part.second.get<std::size_t>("first_sample"));
+    EXPECT_EQ(part.second.get<std::size_t>("triangulation.vertices"), samples.back());
+    EXPECT_EQ(part.second.get<std::size_t>("mesh_parameterization.flipped_triangles"), 0u);
+    sum_of_squares += std::pow(part.second.get<double>("rms_distance"), 2) * double(samples.back());
+  }
+  EXPECT_EQ(samples, (std::vector<std::size_t>{500, 300}));
+  EXPECT_EQ(first_samples, (std::vector<std::size_t>{0, 1}));
+  EXPECT_NEAR(r.get<double>("rms_distance"), std::sqrt(sum_of_squares / 800), 1e-12);
+  expect_stage_seconds(r, run, {"components", "meshless parameterization", "total"});
 }
 
 TEST_F(Reconstruct_cli, smooth_surfaces_approach_the_truth_as_the_sampling_densifies) {
@@ -308,12 +372,15 @@ TEST_F(Reconstruct_cli, bad_input_exits_with_status_2_and_names_the_problem) {
   write_xyz("sphere.xyz", sphere);
   expect_error({"reconstruct", "--input", path("sphere.xyz")}, "meshless parameterization failed");
 
-  // Two surfaces far apart.
-  std::vector<Point_3> two = saddle(300, 2);
-  for (const Point_3& p : saddle(300, 3))
-    two.emplace_back(p.x() + 10, p.y(), p.z());
-  write_xyz("two.xyz", two);
-  expect_error({"reconstruct", "--input", path("two.xyz")}, "meshless parameterization failed");
+  // Two surfaces far apart, the second with a hole: refused, naming that piece.
+  std::vector<Point_3> holed = saddle(300, 2);
+  for (const Point_3& p : saddle(600, 3))
+    if (p.x() * p.x() + p.y() * p.y() > 0.25)
+      holed.emplace_back(p.x() + 10, p.y(), p.z());
+  write_xyz("holed.xyz", holed);
+  expect_error({"reconstruct", "--input", path("holed.xyz")},
+               "holed.xyz: component 2 of 2 (" + std::to_string(holed.size() - 300) +
+                   " samples, from sample 300): meshless parameterization failed");
 
   write_text(path("nan.xyz"), "0 0 0\n1 0 0\n0 1 nan\n1 1 1\n0.5 0.5 0\n");
   expect_error({"reconstruct", "--input", path("nan.xyz")}, "nan.xyz:3");

@@ -47,6 +47,8 @@
 #include <CGAL/Data_dependent_triangulation/optimize_with_reestimation.h>
 #include <CGAL/Data_dependent_triangulation/parameterize_disk_mesh.h>
 #include <CGAL/Data_dependent_triangulation/parameters.h>
+#include <CGAL/Data_dependent_triangulation/point_cloud_components.h>
+#include <CGAL/Data_dependent_triangulation/reconstruct_surface_components.h>
 #include <CGAL/Data_dependent_triangulation/reconstruct_surface_from_points.h>
 #include <CGAL/Data_dependent_triangulation/remesh_in_parameter_domain.h>
 #include <CGAL/Data_dependent_triangulation/triangulate_parameterized_points.h>

@@ -14,18 +14,21 @@
 
 // The stages that take a concurrency tag, for one tag (EXTERN: `extern` or nothing).
 #define DDT_RECONSTRUCTION_TAGGED_STAGES(EXTERN, Tag)                                              \
-  EXTERN template bool CGAL::Data_dependent_triangulation::internal::meshless_stage<Tag, CGAL::Epick>( \
+  EXTERN template bool                                                                             \
+  CGAL::Data_dependent_triangulation::internal::meshless_stage<Tag, CGAL::Epick>(                  \
       const std::vector<CGAL::Epick::Point_3>&,                                                    \
-      const CGAL::Data_dependent_triangulation::Surface_reconstruction_options&,                  \
+      const CGAL::Data_dependent_triangulation::Surface_reconstruction_options&,                   \
+      CGAL::Data_dependent_triangulation::internal::Meshless_index_lists*,                         \
       std::vector<CGAL::Epick::Point_2>&,                                                          \
-      CGAL::Data_dependent_triangulation::Surface_reconstruction<CGAL::Epick>&);                  \
-  EXTERN template bool CGAL::Data_dependent_triangulation::internal::edge_swap_stage<Tag, CGAL::Epick>( \
-      const CGAL::Data_dependent_triangulation::Surface_reconstruction_options&,                  \
-      CGAL::Data_dependent_triangulation::Surface_reconstruction<CGAL::Epick>&);                  \
-  EXTERN template bool CGAL::Data_dependent_triangulation::internal::smooth_surface_stage<Tag,     \
-                                                                                         CGAL::Epick>( \
+      CGAL::Data_dependent_triangulation::Surface_reconstruction<CGAL::Epick>&);                   \
+  EXTERN template bool                                                                             \
+  CGAL::Data_dependent_triangulation::internal::edge_swap_stage<Tag, CGAL::Epick>(                 \
+      const CGAL::Data_dependent_triangulation::Surface_reconstruction_options&,                   \
+      CGAL::Data_dependent_triangulation::Surface_reconstruction<CGAL::Epick>&);                   \
+  EXTERN template bool                                                                             \
+  CGAL::Data_dependent_triangulation::internal::smooth_surface_stage<Tag, CGAL::Epick>(            \
       const std::vector<CGAL::Epick::Point_3>&,                                                    \
-      const CGAL::Data_dependent_triangulation::Surface_reconstruction_options&,                  \
+      const CGAL::Data_dependent_triangulation::Surface_reconstruction_options&,                   \
       CGAL::Data_dependent_triangulation::Surface_reconstruction<CGAL::Epick>&);
 
 // The stages that do not.

@@ -379,26 +379,37 @@ def reconstruct(points, *, denoise="auto", denoise_neighbours=24, neighbours=16,
     "clough-tocher"; ``control_points``, ``smoothing`` or ``relative_smoothing``,
     ``surface_samples``). None means the program's default.
 
+    A cloud of several separate pieces (the connected components of the graph of each sample's
+    ``neighbours`` nearest samples) is reconstructed piece by piece, and the pieces' meshes are
+    joined: the rows of ``"triangles"`` and ``"parameters"`` still refer to the rows of
+    ``points``, the pieces' parameter domains lie side by side along u.
+
     Parameters
     ----------
     points : (n, 3) array-like
-        The samples: finite, pairwise distinct, of one surface with one border.
+        The samples: finite, pairwise distinct, of disk-like surfaces (one border each).
 
     Returns
     -------
     dict
         ``"triangles"`` (t, 3): the optimized triangulation of the samples (rows of ``points``);
         ``"parameters"`` (n, 2): the mesh parameterization of each sample;
+        ``"components"`` (n,): the piece of each sample (0 for the piece of the first sample,
+        pieces numbered by their first sample);
         ``"remesh"`` and ``"surface"``: dicts of ``"vertices"`` (V, 3) and ``"faces"`` (F, 3) or
-        (F, 4) (the grid remesh has quads); ``"control_points"`` (nu, nv, 3) of the B-spline or
-        None; ``"report"``: the numbers of each stage, named as in the program's JSON report
-        (``rms_distance`` and ``max_distance`` of the samples to the sampled surface, ...).
+        (F, 4) (the grid remesh has quads), the pieces one after the other;
+        ``"control_points"`` (nu, nv, 3) of the B-spline or None, a list of those for several
+        pieces; ``"report"``: the numbers of each stage, named as in the program's JSON report
+        (``rms_distance`` and ``max_distance`` of the samples to the sampled surface,
+        ``components``, ...; for several pieces the distances and ``component_reports``, one
+        report per piece with its ``samples`` and ``first_sample``).
 
     Raises
     ------
     ValueError
         Bad samples (NaN, duplicates, too few), unknown or incompatible options, or a stage that
-        fails (a closed surface or several surfaces: "meshless parameterization failed ...").
+        fails (a closed surface or one with holes: "meshless parameterization failed ...",
+        after "component 2 of 3 (...): " when the cloud has several pieces).
     """
     points = np.asarray(points, dtype=np.float64)
     if points.ndim != 2 or points.shape[1] != 3:

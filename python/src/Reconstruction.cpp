@@ -49,11 +49,11 @@ DDT::Surface_reconstruction_options reconstruction_options(const Reconstruction_
   return o;
 }
 
-Reconstruction reconstruct(const double* xyz, std::size_t n,
-                           const DDT::Surface_reconstruction_options& options) {
+Components reconstruct(const double* xyz, std::size_t n,
+                       const DDT::Surface_reconstruction_options& options) {
   const std::vector<Point_3> points = make_surface_points(xyz, n);
-  Reconstruction r =
-      DDT::reconstruct_surface_from_points<CGAL::Parallel_if_available_tag>(points, options);
+  Components r =
+      DDT::reconstruct_surface_components<CGAL::Parallel_if_available_tag>(points, options);
   if (!r.success())
     throw Planar_fit_error(r.message);
   return r;

@@ -1,8 +1,9 @@
 // Copyright (c) 2026 The Data_dependent_triangulation authors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
-// ddt.reconstruct(): the library's reconstruct_surface_from_points() on checked samples, with the
-// choices named as the `ddt reconstruct` program names them. Bad samples, unknown names, choices
+// ddt.reconstruct(): the library's reconstruct_surface_components() on checked samples (each piece
+// of the cloud reconstructed on its own), with the choices named as the `ddt reconstruct` program
+// names them. Bad samples, unknown names, choices
 // that do not go together and a failed stage throw Planar_fit_error (ValueError in Python) with
 // the library's message.
 #ifndef DDT_PYTHON_RECONSTRUCTION_H
@@ -10,6 +11,7 @@
 
 #include "Surface_fit.h" // the kernel, Point_3, Planar_fit_error
 
+#include <CGAL/Data_dependent_triangulation/reconstruct_surface_components.h>
 #include <ddt_instantiations/reconstruct_surface_from_points_epick.h>
 
 #include <cstddef>
@@ -19,6 +21,7 @@
 namespace ddt_python {
 
 typedef DDT::Surface_reconstruction<K> Reconstruction;
+typedef DDT::Surface_component_reconstruction<K> Components;
 
 /// The choices by name, and the numbers; 0 and empty mean the library's defaults.
 struct Reconstruction_settings {
@@ -42,9 +45,10 @@ struct Reconstruction_settings {
 /// The library's options for `settings`; throws on an unknown name or a refused combination.
 DDT::Surface_reconstruction_options reconstruction_options(const Reconstruction_settings& settings);
 
-/// The pipeline on the n x 3 row-major samples `xyz`; throws unless every stage succeeds.
-Reconstruction reconstruct(const double* xyz, std::size_t n,
-                           const DDT::Surface_reconstruction_options& options);
+/// The pipeline on each component of the n x 3 row-major samples `xyz`; throws unless every stage
+/// of every component succeeds.
+Components reconstruct(const double* xyz, std::size_t n,
+                       const DDT::Surface_reconstruction_options& options);
 
 } // namespace ddt_python
 

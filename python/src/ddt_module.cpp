@@ -14,9 +14,11 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <utility>
 
 namespace py = pybind11;
 namespace DDT = CGAL::Data_dependent_triangulation;
+using ddt_python::Components;
 using ddt_python::Fit_settings;
 using ddt_python::Planar_fit;
 using ddt_python::Reconstruction;
@@ -317,39 +319,79 @@ py::dict reconstruction_report(const Reconstruction& r,
   return report;
 }
 
+/// The control points (nu, nv, 3) of a B-spline surface, or None.
+py::object control_points(const Reconstruction& r) {
+  if (!r.bspline)
+    return py::none();
+  const std::size_t nu = r.bspline->number_of_control_points_u(),
+                    nv = r.bspline->number_of_control_points_v();
+  py::array_t<double> net({nu, nv, std::size_t(3)});
+  for (std::size_t i = 0; i < nu; ++i)
+    for (std::size_t j = 0; j < nv; ++j)
+      for (int c = 0; c < 3; ++c)
+        net.mutable_at(i, j, c) = r.bspline->control_point(i, j)[c];
+  return std::move(net);
+}
+
+/// The report of a reconstruction: that of its one component, or the joined distances and one
+/// report per component.
+py::dict components_report(const Components& c, const DDT::Surface_reconstruction_options& o) {
+  const std::size_t count = c.components.size();
+  if (count == 1) {
+    py::dict report = reconstruction_report(c.reconstructions[0], o);
+    report["components"] = 1;
+    return report;
+  }
+  py::list parts;
+  for (std::size_t k = 0; k < count; ++k) {
+    py::dict part = reconstruction_report(c.reconstructions[k], o);
+    part["samples"] = c.components.samples[k].size();
+    part["first_sample"] = c.components.samples[k].front();
+    part["parameter_offset_u"] = c.parameter_offsets[k].x();
+    parts.append(part);
+  }
+  const DDT::Point_set_distances d = c.sample_distances();
+  py::dict report;
+  report["components"] = count;
+  report["rms_distance"] = d.rms;
+  report["max_distance"] = d.max;
+  report["component_reports"] = parts;
+  return report;
+}
+
 /// ddt.reconstruct: points (n, 3); the result as a dict of arrays and the report.
 py::dict reconstruct(const Doubles& points, const Reconstruction_settings& settings) {
   const DDT::Surface_reconstruction_options options = ddt_python::reconstruction_options(settings);
   const std::size_t n = std::size_t(points.shape(0));
   const double* xyz = points.data();
-  std::optional<Reconstruction> r;
+  std::optional<Components> c;
   {
     py::gil_scoped_release release;
-    r.emplace(ddt_python::reconstruct(xyz, n, options));
+    c.emplace(ddt_python::reconstruct(xyz, n, options));
   }
   py::dict out;
-  out["triangles"] = face_array(r->triangulation);
+  out["triangles"] = face_array(c->triangulation());
+  const std::vector<Components::Point_2> uv = c->parameters();
   py::array_t<double> parameters({n, std::size_t(2)});
+  py::array_t<std::int64_t> component(n);
   for (std::size_t i = 0; i < n; ++i) {
-    parameters.mutable_at(i, 0) = r->parameters[i].x();
-    parameters.mutable_at(i, 1) = r->parameters[i].y();
+    parameters.mutable_at(i, 0) = uv[i].x();
+    parameters.mutable_at(i, 1) = uv[i].y();
+    component.mutable_at(i) = std::int64_t(c->components.component[i]);
   }
   out["parameters"] = parameters;
-  out["remesh"] = mesh_arrays(r->remesh);
-  out["surface"] = mesh_arrays(r->surface);
-  if (r->bspline) {
-    const std::size_t nu = r->bspline->number_of_control_points_u(),
-                      nv = r->bspline->number_of_control_points_v();
-    py::array_t<double> net({nu, nv, std::size_t(3)});
-    for (std::size_t i = 0; i < nu; ++i)
-      for (std::size_t j = 0; j < nv; ++j)
-        for (int c = 0; c < 3; ++c)
-          net.mutable_at(i, j, c) = r->bspline->control_point(i, j)[c];
-    out["control_points"] = net;
+  out["components"] = component;
+  out["remesh"] = mesh_arrays(c->remesh());
+  out["surface"] = mesh_arrays(c->surface());
+  if (c->reconstructions.size() == 1) {
+    out["control_points"] = control_points(c->reconstructions[0]);
   } else {
-    out["control_points"] = py::none();
+    py::list nets;
+    for (const Reconstruction& r : c->reconstructions)
+      nets.append(control_points(r));
+    out["control_points"] = nets;
   }
-  out["report"] = reconstruction_report(*r, options);
+  out["report"] = components_report(*c, options);
   return out;
 }
 

@@ -81,10 +81,28 @@ def test_reconstruct_shows_every_stage_and_keeps_notes_on_their_own_lines(tmp_pa
     assert status == 0, text
     lines = text.splitlines()
     stages = [line.split(" ... ")[0] for line in lines if line.startswith("[")]
-    assert stages == ["[1] read", "[2] denoising", "[3] meshless parameterization",
-                      "[4] triangulation", "[5] edge swaps", "[6] mesh parameterization",
-                      "[7] remeshing", "[8] smooth surface", "[9] distances"], text
+    assert stages == ["[1] read", "[2] components", "[3] denoising",
+                      "[4] meshless parameterization", "[5] triangulation", "[6] edge swaps",
+                      "[7] mesh parameterization", "[8] remeshing", "[9] smooth surface",
+                      "[10] distances"], text
     assert all(line.endswith(" s") for line in lines if line.startswith("[")), text
     assert any(line.startswith("note: ") and "faces not used" in line for line in lines), text
     quiet, text = run_on_a_terminal(["reconstruct", "--quiet", "--input", scan])
     assert quiet == 0 and text == "", text
+
+
+def test_reconstruct_names_the_piece_of_each_stage(tmp_path):
+    # two copies of a scan, far apart: two pieces, each stage shown once per piece
+    scan = os.path.join(os.path.dirname(__file__), "..", "..", "data", "nefertiti.off")
+    points = np.array(open(scan).read().split()[4:4 + 3 * 299], dtype=float).reshape(-1, 3)
+    cloud = tmp_path / "two.xyz"
+    np.savetxt(cloud, np.vstack([points, points + [1000, 0, 0]]), fmt="%.17g")
+    status, text = run_on_a_terminal(["reconstruct", "--input", str(cloud)])
+    assert status == 0, text
+    stages = [line.split(" ... ")[0].split("] ", 1)[1] for line in text.splitlines()
+              if line.startswith("[")]
+    pieces = ["denoising", "meshless parameterization", "triangulation", "edge swaps",
+              "mesh parameterization", "remeshing", "smooth surface", "distances"]
+    assert stages == (["read", "components"] + ["component 1 of 2: " + s for s in pieces]
+                      + ["component 2 of 2: " + s for s in pieces]), text
+    assert "(2 components)" in text, text

@@ -85,6 +85,72 @@ def test_the_module_and_the_program_agree(tmp_path, options):
     assert np.array_equal(surface_faces, module["surface"]["faces"])
 
 
+def two_pieces():
+    """A paraboloid patch and, 3 units along x, a plane patch, their samples interleaved (labels
+    0 and 1)."""
+    first, second = cloud(16, 11), cloud(12, 12, height=lambda p: 0.3 * p[:, 0] - 0.2 * p[:, 1])
+    second[:, 0] += 3
+    points = np.vstack([first, second])
+    labels = np.repeat([0, 1], [len(first), len(second)])
+    order = np.random.default_rng(13).permutation(len(points))
+    return points[order], labels[order]
+
+
+def test_separate_pieces_are_reconstructed_one_by_one():
+    points, labels = two_pieces()
+    result = ddt.reconstruct(points)
+    # the pieces numbered by their first sample
+    expected = labels if labels[0] == 0 else 1 - labels
+    assert np.array_equal(result["components"], expected)
+    assert np.all(expected[result["triangles"]] == expected[result["triangles"]][:, :1])
+    report = result["report"]
+    assert report["components"] == 2
+    parts = report["component_reports"]
+    assert [part["samples"] for part in parts] == [np.sum(expected == c) for c in (0, 1)]
+    assert [part["first_sample"] for part in parts] == [np.argmax(expected == c) for c in (0, 1)]
+    assert report["max_distance"] == max(part["max_distance"] for part in parts)
+    # each piece as it would be alone: its samples in input order give the same surface
+    offset = 0
+    for c, part in enumerate(parts):
+        alone = ddt.reconstruct(points[expected == c])
+        assert alone["report"]["rms_distance"] == part["rms_distance"]
+        count = len(alone["surface"]["vertices"])
+        assert np.array_equal(result["surface"]["vertices"][offset:offset + count],
+                              alone["surface"]["vertices"])
+        uv = result["parameters"][expected == c]
+        assert np.allclose(uv - [part["parameter_offset_u"], 0], alone["parameters"], atol=1e-15)
+        assert np.array_equal(result["control_points"][c], alone["control_points"])
+        offset += count
+    u0, u1 = (result["parameters"][expected == c, 0] for c in (0, 1))
+    assert u0.max() < u1.min()
+
+
+@pytest.mark.skipif("DDT_EXE" not in os.environ, reason="the ddt program is not built")
+def test_the_program_reconstructs_the_pieces_as_the_module_does(tmp_path):
+    points, _ = two_pieces()
+    xyz = tmp_path / "cloud.xyz"
+    np.savetxt(xyz, points, fmt="%.17g")
+    subprocess.run([os.environ["DDT_EXE"], "reconstruct", "--input", str(xyz), "--quiet",
+                    "--report", str(tmp_path / "r.json"), "--mesh-out", str(tmp_path / "mesh.off"),
+                    "--uv-out", str(tmp_path / "uv.off"), "--surface-out",
+                    str(tmp_path / "surface.off")], check=True)
+    program = json.load(open(tmp_path / "r.json"))
+    module = ddt.reconstruct(points)
+    assert program["components"] == 2
+    for key in ("rms_distance", "max_distance"):
+        assert program[key] == module["report"][key]
+    for mine, theirs in zip(module["report"]["component_reports"], program["component_reports"]):
+        for key in ("samples", "first_sample", "parameter_offset_u", "rms_distance"):
+            assert mine[key] == theirs[key], key
+    vertices, triangles = read_off(tmp_path / "mesh.off")
+    assert np.array_equal(vertices, points)
+    assert canonical(triangles) == canonical(module["triangles"])
+    uv, _ = read_off(tmp_path / "uv.off")
+    assert np.array_equal(uv[:, :2], module["parameters"])
+    surface_vertices, _ = read_off(tmp_path / "surface.off")
+    assert np.array_equal(surface_vertices, module["surface"]["vertices"])
+
+
 @pytest.mark.parametrize("surface", ["bspline-fit", "bspline-interpolation", "clough-tocher"])
 def test_a_plane_is_reproduced(surface):
     """The fit and both interpolants are linear in the data and reproduce constants and the

@@ -16,6 +16,7 @@
 #include "progress.h"
 #include "threads.h"
 
+#include <CGAL/Data_dependent_triangulation/reconstruct_surface_components.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <ddt_instantiations/reconstruct_surface_from_points_epick.h>
 
@@ -25,6 +26,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 namespace ddt {
 
@@ -34,6 +36,7 @@ namespace {
 // when oneTBB is linked; the results are those of the sequential run bit for bit.
 typedef CGAL::Parallel_if_available_tag Concurrency;
 typedef DDT::Surface_reconstruction<K> Reconstruction;
+typedef DDT::Surface_component_reconstruction<K> Components;
 
 /// The choice named by `option`; the default is the first name of the library's list.
 template <class Choice> Choice parse_choice(const Options& options, const std::string& option) {
@@ -68,12 +71,15 @@ const char* const reconstruct_usage_text =
     "parameter points lifted to the samples, edge swaps that lower a discrete curvature (or the\n"
     "Clough-Tocher energy), mesh parameterization through CGAL, remeshing in the parameter\n"
     "domain, and a cubic B-spline surface (or the C1 Clough-Tocher surface of the\n"
-    "triangulation).\n";
+    "triangulation). A cloud of several separate pieces (the connected components of the\n"
+    "k-nearest-neighbour graph of --neighbours) is reconstructed piece by piece into one file of\n"
+    "each kind: sample i stays vertex i of --mesh-out and --uv-out (the pieces' parameter domains\n"
+    "side by side along u), and the report has one entry per piece (component_reports).\n";
 
 const char* const reconstruct_exit_text =
     "\n"
-    "Exit status: 0 on success, 2 on bad usage or input (closed or several surfaces, too few\n"
-    "points, NaN, duplicates, ...), 1 on an internal error.\n";
+    "Exit status: 0 on success, 2 on bad usage or input (a closed surface or one with holes, too\n"
+    "few points, NaN, duplicates, ...), 1 on an internal error.\n";
 
 // clang-format off
 po::options_description input_output_options() {
@@ -108,7 +114,9 @@ po::options_description meshless_options() {
      "least 0.1 of the sample spacing), jet (always), none")
     ("denoise-neighbours", value("K"),
      "nearest neighbours of the jet fits (default 24, 6 to 200)")
-    ("neighbours", value("K"), "nearest neighbours per sample (default 16, at least 3)")
+    ("neighbours", value("K"),
+     "nearest neighbours per sample (default 16, at least 3); samples joined by neighbourhoods "
+     "form one piece (component) of the cloud")
     ("weights", value("W"), "shape-preserving (default), mean-value, uniform, inverse-distance")
     ("power", value("P"), "inverse-distance power (default 1: chord length; 0.5 centripetal)");
   return options;
@@ -289,28 +297,39 @@ Reconstruct_options parse_reconstruct_options(const std::vector<std::string>& ar
   return o;
 }
 
-/// The report's timings and memory, stage by stage, with progress on stderr (Timed_stage: on a
-/// terminal, not with --quiet).
+/// The report's timings and memory, stage by stage (summed over the components), with progress
+/// on stderr (Timed_stage: on a terminal, not with --quiet).
 class Stages {
 public:
-  void begin(const std::string& name) {
+  /// Starts the stage `name`; the progress line shows `label` (default: the name).
+  void begin(const std::string& name, const std::string& label = std::string()) {
     name_ = name;
     seconds_now_ = 0;
-    stage_.emplace(name, seconds_now_);
+    stage_.emplace(label.empty() ? name : label, seconds_now_);
   }
   void end() {
     stage_->done();
     stage_.reset();
-    seconds_.add(name_, seconds_now_);
-    memory_.add(name_, peak_memory_megabytes());
+    Totals& t = totals(name_);
+    t.seconds += seconds_now_;
+    const double memory = peak_memory_megabytes(); // NaN stays NaN: the report says null
+    if (!(memory <= t.memory))
+      t.memory = memory;
     total_ += seconds_now_;
   }
   Json_object seconds() const {
-    Json_object out = seconds_;
+    Json_object out;
+    for (const Totals& t : totals_)
+      out.add(t.name, t.seconds);
     out.add("total", total_);
     return out;
   }
-  const Json_object& memory() const { return memory_; }
+  Json_object memory() const {
+    Json_object out;
+    for (const Totals& t : totals_)
+      out.add(t.name, t.memory);
+    return out;
+  }
 
   /// The peak resident memory of the process so far (Linux' VmHWM), in MB; NaN elsewhere.
   static double peak_memory_megabytes() {
@@ -322,10 +341,22 @@ public:
   }
 
 private:
+  struct Totals {
+    std::string name;
+    double seconds = 0, memory = 0;
+  };
+  Totals& totals(const std::string& name) {
+    for (Totals& t : totals_)
+      if (t.name == name)
+        return t;
+    totals_.push_back({name, 0, 0});
+    return totals_.back();
+  }
+
   std::string name_;
   double seconds_now_ = 0;
   std::optional<Timed_stage> stage_; // a stage left by an exception ends its line " failed"
-  Json_object seconds_, memory_;
+  std::vector<Totals> totals_;       // in the order the stages first ran
   double total_ = 0;
 };
 
@@ -356,13 +387,15 @@ void check_clough_tocher_surface_size(const Reconstruct_options& o, std::size_t 
                       o.allow_large_output);
 }
 
-/// The warnings of a finished stage: results that may be poor, though not failures.
-void warn_after(DDT::Reconstruction_stage stage, const Reconstruction& r) {
+/// The warnings of a finished stage: results that may be poor, though not failures. `where`
+/// names the component ("component 2 of 3: ") when there are several.
+void warn_after(DDT::Reconstruction_stage stage, const Reconstruction& r,
+                const std::string& where) {
   if (stage == DDT::Reconstruction_stage::meshless_parameterization &&
       100 * r.meshless.number_of_flipped_local_triangles > r.meshless.number_of_local_triangles)
     // Folded local rings: the neighbourhoods do not see one sheet of surface (noise comparable
     // to the sample spacing, or too few neighbours).
-    std::cerr << "warning: the parameterization folds "
+    std::cerr << "warning: " << where << "the parameterization folds "
               << r.meshless.number_of_flipped_local_triangles << " of "
               << r.meshless.number_of_local_triangles
               << " local triangles: is the noise comparable to the sample spacing? (smooth or "
@@ -370,27 +403,39 @@ void warn_after(DDT::Reconstruction_stage stage, const Reconstruction& r) {
   // Not fatal: the remesh still lifts through the uv triangles; the report says how many fold.
   if (stage == DDT::Reconstruction_stage::mesh_parameterization &&
       r.parameterization.status == DDT::Mesh_parameterization_status::flipped_triangles)
-    std::cerr << "warning: " << r.parameterization.message << "\n";
+    std::cerr << "warning: " << where << r.parameterization.message << "\n";
 }
 
-/// The triangulation flattened onto its mesh parameterization (x = u, y = v, z = 0).
-Mesh parameter_domain_mesh(const Reconstruction& r) {
-  Mesh planar = r.triangulation;
+/// A triangulation flattened onto its parameters (x = u, y = v, z = 0), vertex i at uv[i].
+Mesh parameter_domain_mesh(const Mesh& triangulation, const std::vector<Point_2>& uv) {
+  Mesh planar = triangulation;
   for (Vertex_index v : planar.vertices()) {
-    const Point_2& q = r.parameters[std::size_t(v)];
+    const Point_2& q = uv[std::size_t(v)];
     planar.point(v) = Point_3(q.x(), q.y(), 0);
   }
   return planar;
 }
 
-/// Writes the meshes a finished stage made, as the options ask: a later failure keeps them.
+/// The control nets of the B-spline surfaces, one after the other.
+Mesh control_nets(const Components& c) {
+  Mesh nets;
+  for (const Reconstruction& r : c.reconstructions) {
+    Mesh net;
+    r.bspline->control_net(net);
+    nets += net;
+  }
+  return nets;
+}
+
+/// Writes the meshes a finished stage of a one-component cloud made, as the options ask: a later
+/// failure keeps them.
 void write_outputs_after(DDT::Reconstruction_stage stage, const Reconstruct_options& o,
                          const Reconstruction& r) {
   typedef DDT::Reconstruction_stage Stage;
   if (stage == Stage::edge_swaps && !o.mesh_out.empty())
     write_mesh(o.mesh_out, r.triangulation);
   if (stage == Stage::mesh_parameterization && !o.uv_out.empty())
-    write_mesh(o.uv_out, parameter_domain_mesh(r));
+    write_mesh(o.uv_out, parameter_domain_mesh(r.triangulation, r.parameters));
   if (stage == Stage::remeshing && !o.remesh_out.empty())
     write_mesh(o.remesh_out, r.remesh);
   if (stage == Stage::smooth_surface && !o.surface_out.empty())
@@ -402,29 +447,57 @@ void write_outputs_after(DDT::Reconstruction_stage stage, const Reconstruct_opti
   }
 }
 
-/// Runs the library's pipeline with progress, warnings and outputs after each stage; a failed
-/// stage is an input error.
-Reconstruction run_pipeline(const Reconstruct_options& o, const std::vector<Point_3>& points,
-                            Stages& stages) {
-  auto observer = [&](DDT::Reconstruction_stage stage, bool done, const Reconstruction& r) {
+/// Writes the joined meshes of a cloud of several components, once all are reconstructed.
+void write_joined_outputs(const Reconstruct_options& o, const Components& c) {
+  if (!o.mesh_out.empty() || !o.uv_out.empty()) {
+    const Mesh triangulation = c.triangulation();
+    if (!o.mesh_out.empty())
+      write_mesh(o.mesh_out, triangulation);
+    if (!o.uv_out.empty())
+      write_mesh(o.uv_out, parameter_domain_mesh(triangulation, c.parameters()));
+  }
+  if (!o.remesh_out.empty())
+    write_mesh(o.remesh_out, c.remesh());
+  if (!o.surface_out.empty())
+    write_mesh(o.surface_out, c.surface());
+  if (!o.control_net_out.empty())
+    write_mesh(o.control_net_out, control_nets(c));
+}
+
+/// "component 2 of 3: " for a cloud of several components, else nothing.
+std::string component_prefix(std::size_t c, std::size_t count) {
+  return count > 1 ? "component " + std::to_string(c + 1) + " of " + std::to_string(count) + ": "
+                   : std::string();
+}
+
+/// Runs the library's pipeline on each component with progress, warnings and outputs after each
+/// stage (one component) or after all (several); a failed stage is an input error.
+Components run_pipeline(const Reconstruct_options& o, const std::vector<Point_3>& points,
+                        DDT::Point_cloud_components components, Stages& stages) {
+  const std::size_t count = components.size();
+  auto observer = [&](std::size_t c, DDT::Reconstruction_stage stage, bool done,
+                      const Reconstruction& r) {
     if (!done) {
-      stages.begin(DDT::stage_name(stage));
+      stages.begin(DDT::stage_name(stage), component_prefix(c, count) + DDT::stage_name(stage));
       return;
     }
     stages.end();
     if (!o.quiet)
-      warn_after(stage, r);
-    write_outputs_after(stage, o, r);
+      warn_after(stage, r, component_prefix(c, count));
+    if (count == 1)
+      write_outputs_after(stage, o, r);
   };
-  Reconstruction r =
-      DDT::reconstruct_surface_from_points<Concurrency>(points, o.pipeline, observer);
+  Components c = DDT::reconstruct_surface_components<Concurrency>(points, std::move(components),
+                                                                  o.pipeline, observer);
   // A bad cloud fails in the first two stages: those messages name the input file.
-  if (r.status == DDT::Surface_reconstruction_status::meshless_parameterization_failed ||
-      r.status == DDT::Surface_reconstruction_status::triangulation_failed)
-    throw Input_error(o.input, 0, r.message);
-  if (!r.success())
-    throw Input_error(r.message);
-  return r;
+  if (c.status == DDT::Surface_reconstruction_status::meshless_parameterization_failed ||
+      c.status == DDT::Surface_reconstruction_status::triangulation_failed)
+    throw Input_error(o.input, 0, c.message);
+  if (!c.success())
+    throw Input_error(c.message);
+  if (count > 1)
+    write_joined_outputs(o, c);
+  return c;
 }
 
 Json_object denoising_json(const Reconstruct_options& o, const Reconstruction& r) {
@@ -529,6 +602,41 @@ Json_object reference_json(const std::string& file, const Mesh& reference, const
            distances_json(DDT::distances_to_mesh(reference.points(), surface)));
 }
 
+/// The numbers of every stage of one reconstruction, in the report's order.
+void add_reconstruction(Json_object& report, const Reconstruct_options& o,
+                        const Reconstruction& r) {
+  report.add("denoising", denoising_json(o, r))
+      .add("meshless_parameterization", meshless_json(o, r))
+      .add("triangulation", triangulation_json(o, r))
+      .add("mesh_parameterization", parameterization_json(o, r))
+      .add("remesh", remesh_json(o, r))
+      .add("rms_distance", r.sample_distances.rms)
+      .add("max_distance", r.sample_distances.max)
+      .add("surface", surface_json(o, r));
+}
+
+/// The results: those of the one component, or the joined distances and one report per
+/// component.
+void add_results(Json_object& report, const Reconstruct_options& o, const Components& c) {
+  if (c.reconstructions.size() == 1) {
+    add_reconstruction(report, o, c.reconstructions[0]);
+    return;
+  }
+  std::vector<Json_object> parts;
+  for (std::size_t k = 0; k < c.reconstructions.size(); ++k) {
+    Json_object part;
+    part.add("samples", c.components.samples[k].size())
+        .add("first_sample", c.components.samples[k].front())
+        .add("parameter_offset_u", c.parameter_offsets[k].x());
+    add_reconstruction(part, o, c.reconstructions[k]);
+    parts.push_back(part);
+  }
+  const DDT::Point_set_distances distances = c.sample_distances();
+  report.add("rms_distance", distances.rms)
+      .add("max_distance", distances.max)
+      .add("component_reports", parts);
+}
+
 } // namespace
 
 int reconstruct_command(const std::vector<std::string>& args) {
@@ -562,18 +670,18 @@ int reconstruct_command(const std::vector<std::string>& args) {
            std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                      CGAL::square(box.zmax() - box.zmin())));
 
-  const Reconstruction r = run_pipeline(o, points, stages);
-  report.add("denoising", denoising_json(o, r))
-      .add("meshless_parameterization", meshless_json(o, r))
-      .add("triangulation", triangulation_json(o, r))
-      .add("mesh_parameterization", parameterization_json(o, r))
-      .add("remesh", remesh_json(o, r))
-      .add("rms_distance", r.sample_distances.rms)
-      .add("max_distance", r.sample_distances.max)
-      .add("surface", surface_json(o, r));
+  stages.begin("components");
+  DDT::Point_cloud_components found =
+      DDT::point_cloud_components<Concurrency>(points, o.pipeline.neighbours);
+  stages.end();
+  report.add("components", found.size());
+  const Components c = run_pipeline(o, points, std::move(found), stages);
+  const DDT::Point_cloud_components& components = c.components;
+  const DDT::Point_set_distances distances = c.sample_distances();
+  add_results(report, o, c);
   if (reference) {
     stages.begin("reference distances");
-    report.add("reference", reference_json(o.reference, *reference, r.surface));
+    report.add("reference", reference_json(o.reference, *reference, c.surface()));
     stages.end();
   }
   report.add("seconds", stages.seconds()).add("peak_memory_mb", stages.memory());
@@ -581,9 +689,11 @@ int reconstruct_command(const std::vector<std::string>& args) {
   if (!o.report.empty())
     write_text_file(o.report, report.str() + "\n");
   if (!o.quiet)
-    std::cerr << "rms distance of the samples to the surface "
-              << format_double(r.sample_distances.rms) << ", max "
-              << format_double(r.sample_distances.max) << "\n";
+    std::cerr << "rms distance of the samples to the surface " << format_double(distances.rms)
+              << ", max " << format_double(distances.max)
+              << (components.size() > 1 ? " (" + std::to_string(components.size()) + " components)"
+                                        : std::string())
+              << "\n";
   return 0;
 }
 

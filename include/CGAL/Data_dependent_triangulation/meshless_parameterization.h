@@ -163,6 +163,9 @@ struct inverse_distance_power_t {};
 struct boundary_points_t {};
 struct boundary_parameters_t {};
 struct meshless_linear_solver_t {};
+// Internal: `internal::Meshless_index_lists*`, the k nearest neighbours of every point as
+// `point_cloud_components()` found them, moved in instead of queried again (not documented).
+struct meshless_neighbour_lists_t {};
 } // namespace internal_np
 
 namespace parameters {
@@ -279,13 +282,18 @@ inline Meshless_status validate_meshless_points(const std::vector<Meshless_kerne
 }
 
 /// The k nearest neighbours (or those within `radius`) of every point, at least 3 each, and
-/// their symmetrized graph, which must be connected.
+/// their symmetrized graph, which must be connected. `known`, if not null, holds the same k
+/// nearest neighbours (queried before on the same points): they are moved in, not queried again.
 template <class ConcurrencyTag>
 Meshless_status
 meshless_neighbourhood_graph(const Meshless_point_search& search, std::size_t n, std::size_t k,
-                             double radius, Meshless_index_lists& neighbors,
-                             Meshless_index_lists& adjacency, std::string& message) {
-  neighbors = meshless_neighbours<ConcurrencyTag>(search, n, k, radius);
+                             double radius, Meshless_index_lists* known,
+                             Meshless_index_lists& neighbors, Meshless_index_lists& adjacency,
+                             std::string& message) {
+  if (known && radius <= 0 && known->size() == n && known->items.size() == n * k)
+    neighbors = std::move(*known);
+  else
+    neighbors = meshless_neighbours<ConcurrencyTag>(search, n, k, radius);
   for (std::size_t i = 0; i < n; ++i)
     if (neighbors.size(i) < 3) {
       message = meshless_point_name(i) + " has " + std::to_string(neighbors.size(i)) +
@@ -691,8 +699,11 @@ meshless_parameterize(const PointRange& points, std::vector<Point_2>& uv,
   // and normal propagation).
   const internal::Meshless_point_search search(p);
   internal::Meshless_index_lists neighbors, adjacency;
-  status = internal::meshless_neighbourhood_graph<ConcurrencyTag>(search, n, k, radius, neighbors,
-                                                                  adjacency, message);
+  internal::Meshless_index_lists* known_neighbours = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, internal_np::meshless_neighbour_lists_t()),
+      static_cast<internal::Meshless_index_lists*>(nullptr));
+  status = internal::meshless_neighbourhood_graph<ConcurrencyTag>(
+      search, n, k, radius, known_neighbours, neighbors, adjacency, message);
   if (status != Status::success)
     return fail(status, message);
 

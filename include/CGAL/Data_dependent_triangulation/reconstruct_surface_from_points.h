@@ -300,17 +300,22 @@ bool denoising_stage(const std::vector<typename Kernel::Point_3>& points,
   return true;
 }
 
+/// The meshless parameterization of `points`; `known`, if not null, holds their k nearest
+/// neighbours (moved into the stage instead of queried again).
 template <class ConcurrencyTag, class Kernel>
 bool meshless_stage(const std::vector<typename Kernel::Point_3>& points,
-                    const Surface_reconstruction_options& o,
+                    const Surface_reconstruction_options& o, Meshless_index_lists* known,
                     std::vector<typename Kernel::Point_2>& uv, Surface_reconstruction<Kernel>& r) {
+  const auto np = parameters::number_of_neighbours(
+      o.neighbours,
+      parameters::meshless_weights(
+          o.weights, parameters::inverse_distance_power(
+                         o.inverse_distance_power, parameters::parameter_domain_border(o.border))));
   r.meshless = meshless_parameterize<ConcurrencyTag>(
       points, uv,
-      parameters::number_of_neighbours(
-          o.neighbours, parameters::meshless_weights(
-                            o.weights, parameters::inverse_distance_power(
-                                           o.inverse_distance_power,
-                                           parameters::parameter_domain_border(o.border)))));
+      CGAL::Named_function_parameters<Meshless_index_lists*,
+                                      internal_np::meshless_neighbour_lists_t,
+                                      std::decay_t<decltype(np)>>(known, np));
   if (r.meshless.status == Meshless_parameterization_status::success)
     return true;
   r.status = Surface_reconstruction_status::meshless_parameterization_failed;
@@ -554,6 +559,55 @@ struct Ignore_reconstruction_stages {
   void operator()(Reconstruction_stage, bool, const Reconstruction&) const {}
 };
 
+/// `reconstruct_surface_from_points()`; `known_neighbours`, if not null, holds the k nearest
+/// neighbours of every sample (k = `neighbours` of the options, as `point_cloud_components()`
+/// queried them): the meshless stage moves them in instead of querying them again, unless the
+/// samples were smoothed (then they are freed).
+template <class ConcurrencyTag, class Point_3, class StageObserver>
+Surface_reconstruction<typename Kernel_traits<Point_3>::Kernel>
+reconstruct_surface(const std::vector<Point_3>& points,
+                    const Surface_reconstruction_options& options, StageObserver observer,
+                    Meshless_index_lists* known_neighbours) {
+  typedef typename Kernel_traits<Point_3>::Kernel Kernel;
+  typedef Reconstruction_stage Stage;
+  Surface_reconstruction<Kernel> r;
+  r.message = check_options(options);
+  if (!r.message.empty()) {
+    r.status = Surface_reconstruction_status::invalid_options;
+    return r;
+  }
+  // Runs `stage` between the observer's two calls; false when it failed.
+  auto run = [&](Stage stage, auto&& body) {
+    observer(stage, false, r);
+    if (!body())
+      return false;
+    observer(stage, true, r);
+    return true;
+  };
+  run(Stage::denoising, [&] { return denoising_stage<ConcurrencyTag>(points, options, r); });
+  // Stages 1 to 6 see the smoothed samples if there are any; the distances are the input's.
+  const std::vector<Point_3>& samples = r.denoised_samples.empty() ? points : r.denoised_samples;
+  // Neighbours of the input samples are not those of the smoothed ones.
+  Meshless_index_lists* known = r.denoised_samples.empty() ? known_neighbours : nullptr;
+  if (known_neighbours && !known)
+    *known_neighbours = Meshless_index_lists();
+  std::vector<typename Kernel::Point_2> uv;
+  if (!run(Stage::meshless_parameterization,
+           [&] { return meshless_stage<ConcurrencyTag>(samples, options, known, uv, r); }) ||
+      !run(Stage::triangulation, [&] { return triangulation_stage(samples, uv, r); }))
+    return r;
+  uv = std::vector<typename Kernel::Point_2>(); // free the memory before the swaps
+  r.min_angle_before_swaps = min_angle_degrees(r.triangulation);
+  if (!run(Stage::edge_swaps, [&] { return edge_swap_stage<ConcurrencyTag>(options, r); }) ||
+      !run(Stage::mesh_parameterization, [&] { return mesh_parameterization_stage(options, r); }) ||
+      !run(Stage::remeshing, [&] { return remesh_stage(options, r); }) ||
+      !run(Stage::smooth_surface,
+           [&] { return smooth_surface_stage<ConcurrencyTag>(samples, options, r); }))
+    return r;
+  run(Stage::distances, [&] { return distances_stage(points, r); });
+  return r;
+}
+
 } // namespace internal
 
 /*!
@@ -597,43 +651,7 @@ Surface_reconstruction<typename Kernel_traits<Point_3>::Kernel>
 reconstruct_surface_from_points(const std::vector<Point_3>& points,
                                 const Surface_reconstruction_options& options,
                                 StageObserver observer = StageObserver()) {
-  typedef typename Kernel_traits<Point_3>::Kernel Kernel;
-  typedef Reconstruction_stage Stage;
-  Surface_reconstruction<Kernel> r;
-  r.message = check_options(options);
-  if (!r.message.empty()) {
-    r.status = Surface_reconstruction_status::invalid_options;
-    return r;
-  }
-  // Runs `stage` between the observer's two calls; false when it failed.
-  auto run = [&](Stage stage, auto&& body) {
-    observer(stage, false, r);
-    if (!body())
-      return false;
-    observer(stage, true, r);
-    return true;
-  };
-  run(Stage::denoising,
-      [&] { return internal::denoising_stage<ConcurrencyTag>(points, options, r); });
-  // Stages 1 to 6 see the smoothed samples if there are any; the distances are the input's.
-  const std::vector<Point_3>& samples = r.denoised_samples.empty() ? points : r.denoised_samples;
-  std::vector<typename Kernel::Point_2> uv;
-  if (!run(Stage::meshless_parameterization,
-           [&] { return internal::meshless_stage<ConcurrencyTag>(samples, options, uv, r); }) ||
-      !run(Stage::triangulation, [&] { return internal::triangulation_stage(samples, uv, r); }))
-    return r;
-  uv = std::vector<typename Kernel::Point_2>(); // free the memory before the swaps
-  r.min_angle_before_swaps = internal::min_angle_degrees(r.triangulation);
-  if (!run(Stage::edge_swaps,
-           [&] { return internal::edge_swap_stage<ConcurrencyTag>(options, r); }) ||
-      !run(Stage::mesh_parameterization,
-           [&] { return internal::mesh_parameterization_stage(options, r); }) ||
-      !run(Stage::remeshing, [&] { return internal::remesh_stage(options, r); }) ||
-      !run(Stage::smooth_surface,
-           [&] { return internal::smooth_surface_stage<ConcurrencyTag>(samples, options, r); }))
-    return r;
-  run(Stage::distances, [&] { return internal::distances_stage(points, r); });
-  return r;
+  return internal::reconstruct_surface<ConcurrencyTag>(points, options, observer, nullptr);
 }
 
 } // namespace Data_dependent_triangulation
