@@ -219,6 +219,15 @@ TEST_F(Reconstruct_cli, separate_pieces_give_one_output_and_a_report_per_piece) 
   EXPECT_EQ(first_samples, (std::vector<std::size_t>{0, 1}));
   EXPECT_NEAR(r.get<double>("rms_distance"), std::sqrt(sum_of_squares / 800), 1e-12);
   expect_stage_seconds(r, run, {"components", "meshless parameterization", "total"});
+
+  // Each piece has its own sampled surface: 2 x 2500^2 vertices pass the limit of 10^7 (one piece
+  // would not), refused before the pieces run.
+  const Ddt_result large =
+      ddt({"reconstruct", "--input", path("two.xyz"), "--surface-samples", "2500"});
+  EXPECT_EQ(large.status, 2) << large.err;
+  EXPECT_NE(large.err.find("--surface-samples 2500 on 2 pieces asks for 12500000 surface vertices"),
+            std::string::npos)
+      << large.err;
 }
 
 TEST_F(Reconstruct_cli, smooth_surfaces_approach_the_truth_as_the_sampling_densifies) {

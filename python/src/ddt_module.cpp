@@ -370,7 +370,21 @@ py::dict reconstruct(const Doubles& points, const Reconstruction_settings& setti
     c.emplace(ddt_python::reconstruct(xyz, n, options));
   }
   py::dict out;
-  out["triangles"] = face_array(c->triangulation());
+  if (c->reconstructions.size() == 1) { // its own meshes, not copies (10^6 samples: large)
+    const Reconstruction& r = c->reconstructions[0];
+    out["triangles"] = face_array(r.triangulation);
+    out["remesh"] = mesh_arrays(r.remesh);
+    out["surface"] = mesh_arrays(r.surface);
+    out["control_points"] = control_points(r);
+  } else {
+    out["triangles"] = face_array(c->triangulation());
+    out["remesh"] = mesh_arrays(c->remesh());
+    out["surface"] = mesh_arrays(c->surface());
+    py::list nets;
+    for (const Reconstruction& r : c->reconstructions)
+      nets.append(control_points(r));
+    out["control_points"] = nets;
+  }
   const std::vector<Components::Point_2> uv = c->parameters();
   py::array_t<double> parameters({n, std::size_t(2)});
   py::array_t<std::int64_t> component(n);
@@ -381,16 +395,6 @@ py::dict reconstruct(const Doubles& points, const Reconstruction_settings& setti
   }
   out["parameters"] = parameters;
   out["components"] = component;
-  out["remesh"] = mesh_arrays(c->remesh());
-  out["surface"] = mesh_arrays(c->surface());
-  if (c->reconstructions.size() == 1) {
-    out["control_points"] = control_points(c->reconstructions[0]);
-  } else {
-    py::list nets;
-    for (const Reconstruction& r : c->reconstructions)
-      nets.append(control_points(r));
-    out["control_points"] = nets;
-  }
   out["report"] = components_report(*c, options);
   return out;
 }

@@ -387,6 +387,32 @@ void check_clough_tocher_surface_size(const Reconstruct_options& o, std::size_t 
                       o.allow_large_output);
 }
 
+/// Refuses joined outputs beyond the limit before the pieces run: each piece of a cloud of
+/// several has its own remesh and sampled surface (one piece was checked with the options).
+void check_joined_output_size(const Reconstruct_options& o,
+                              const DDT::Point_cloud_components& pieces) {
+  const DDT::Surface_reconstruction_options& p = o.pipeline;
+  const std::size_t count = pieces.size();
+  if (count < 2)
+    return;
+  const std::string on_pieces = " on " + std::to_string(count) + " pieces";
+  if (p.surface != DDT::Reconstructed_surface::clough_tocher)
+    check_output_size(
+        std::uint64_t(count) * p.surface_samples * p.surface_samples, "surface vertices",
+        "--surface-samples " + std::to_string(p.surface_samples) + on_pieces, o.allow_large_output);
+  std::uint64_t remesh = 0; // vertices of the joined remesh (a bound for the subdivisions)
+  for (const std::vector<std::size_t>& samples : pieces.samples) {
+    const std::uint64_t side =
+        DDT::remesh_pattern(p) == DDT::Remesh_pattern::quad_grid
+            ? (p.remesh_resolution > 0 ? p.remesh_resolution
+                                       : DDT::internal::default_grid_resolution(samples.size()))
+            : (std::uint64_t(1) << (p.remesh_resolution > 0 ? p.remesh_resolution : 5)) + 1;
+    remesh += side * side;
+  }
+  check_output_size(remesh, "remesh vertices (up to)", "the remesh" + on_pieces,
+                    o.allow_large_output);
+}
+
 /// The warnings of a finished stage: results that may be poor, though not failures. `where`
 /// names the component ("component 2 of 3: ") when there are several.
 void warn_after(DDT::Reconstruction_stage stage, const Reconstruction& r,
@@ -675,6 +701,7 @@ int reconstruct_command(const std::vector<std::string>& args) {
       DDT::point_cloud_components<Concurrency>(points, o.pipeline.neighbours);
   stages.end();
   report.add("components", found.size());
+  check_joined_output_size(o, found);
   const Components c = run_pipeline(o, points, std::move(found), stages);
   const DDT::Point_cloud_components& components = c.components;
   const DDT::Point_set_distances distances = c.sample_distances();
