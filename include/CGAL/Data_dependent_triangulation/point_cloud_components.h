@@ -39,7 +39,6 @@ struct Point_cloud_components {
   // those the meshless stage would find on the same samples, so that
   // `reconstruct_surface_components()` moves them into that stage of a one-component cloud.
   internal::Meshless_index_lists neighbours;
-  std::size_t neighbours_per_sample = 0;
   /// \endcond
 };
 
@@ -103,9 +102,8 @@ Point_cloud_components point_cloud_components(const std::vector<Point_3>& points
   if (n < 4 || k < 1)
     return internal::single_component(n);
   Point_cloud_components c;
-  c.neighbours_per_sample = (std::min)(k, n - 1);
   c.neighbours = internal::meshless_neighbours<ConcurrencyTag>(internal::Meshless_point_search(p),
-                                                               n, c.neighbours_per_sample, 0.);
+                                                               n, (std::min)(k, n - 1), 0.);
   std::vector<std::size_t> parent(n);
   std::iota(parent.begin(), parent.end(), std::size_t(0));
   for (std::size_t i = 0; i < n; ++i)

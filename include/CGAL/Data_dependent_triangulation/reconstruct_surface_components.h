@@ -254,13 +254,11 @@ reconstruct_surface_components(const std::vector<Point_3>& points,
     return result;
   }
   const std::size_t count = result.components.size();
-  // The neighbours the search found are the meshless stage's for a one-component cloud only.
-  internal::Meshless_index_lists* known = &result.components.neighbours;
-  if (count != 1 || result.components.neighbours_per_sample !=
-                        (std::min)(options.neighbours, points.size() - 1)) {
+  // The neighbours the search found are the meshless stage's for a one-component cloud only (the
+  // meshless stage takes them if they have its number of neighbours per sample).
+  internal::Meshless_index_lists* known = count == 1 ? &result.components.neighbours : nullptr;
+  if (!known)
     result.components.neighbours = internal::Meshless_index_lists();
-    known = nullptr;
-  }
   for (std::size_t c = 0; c < count; ++c) {
     const std::vector<std::size_t>& samples = result.components.samples[c];
     std::vector<Point_3> own;
