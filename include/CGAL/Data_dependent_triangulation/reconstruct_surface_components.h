@@ -289,8 +289,9 @@ reconstruct_surface_components(const std::vector<Point_3>& points,
 `reconstruct_surface_components()` on the components that `point_cloud_components()` finds with
 the options' `neighbours`: the meshless stage's own neighbourhood rule, so that each component's
 neighbourhoods are those the whole cloud would have. Two pieces of a scan further apart than their
-samples' k-th neighbours are reconstructed one by one; pieces that touch in that sense are one
-component (and the meshless stage's border rule refuses the pair: "holes or several components").
+samples' k-th neighbours are reconstructed one by one; pieces that come closer are one component,
+reconstructed as one surface (the advancing front of the boundary search may bridge the gap, or
+the border rule refuses the pair as it refuses a hole).
 */
 template <class ConcurrencyTag = Sequential_tag, class Point_3,
           class ComponentStageObserver = internal::Ignore_component_stages>
