@@ -29,8 +29,8 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import reconstruct_study  # noqa: E402  (the wavy surface and its sampling)
 
-STAGES = ["read", "components", "meshless parameterization", "triangulation", "edge swaps",
-          "mesh parameterization", "remeshing", "smooth surface", "distances"]
+STAGES = ["read", "components", "denoising", "meshless parameterization", "triangulation",
+          "edge swaps", "mesh parameterization", "remeshing", "smooth surface", "distances"]
 
 
 def run_measured(command):

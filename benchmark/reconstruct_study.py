@@ -324,8 +324,8 @@ def plot_convergence(series, path):
 def performance(args, out, scratch, machine):
     sizes = [10000] if args.quick else [10000, 100000, 1000000]
     rng = np.random.default_rng(7)
-    stages = ["read", "meshless parameterization", "triangulation", "edge swaps",
-              "mesh parameterization", "remeshing", "smooth surface", "distances"]
+    stages = ["read", "components", "denoising", "meshless parameterization", "triangulation",
+              "edge swaps", "mesh parameterization", "remeshing", "smooth surface", "distances"]
     header = ["samples"] + ["%s (s)" % s for s in stages] + ["total (s)", "peak memory (MB)"]
     rows, failures = [], []
     for n in sizes:
